@@ -1,0 +1,39 @@
+# liftoff: the two commands the README shows first.
+#   make run   set-up, Release build, the main job on the default case
+#   make test  set-up, Release build, the whole suite through CTest
+SHELL := /bin/bash
+BUILD ?= build
+CASE ?= cases/kslv2-case1.yaml
+OUT ?= out/case1
+JOBS ?= 2
+
+# Debian packages the build and the tests need (dpkg -s decides what is missing).
+PACKAGES := cmake g++ make pkg-config libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev \
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
+  libbenchmark-dev libboost-dev pybind11-dev python3-pybind11 python3-dev python3-numpy \
+  python3-matplotlib python3-pytest
+
+.PHONY: setup build run test bench clean
+
+setup:
+	@missing=""; for p in $(PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing:$$missing"; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
+	fi
+
+build: setup
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 > /dev/null
+	cmake --build $(BUILD) -j$(JOBS)
+
+run: build
+	./$(BUILD)/apps/liftoff optimize $(CASE) --out $(OUT)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
+
+bench: build
+	./$(BUILD)/bench/liftoff_bench
+
+clean:
+	rm -rf $(BUILD) out

@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+file(GLOB LIFTOFF_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(LIFTOFF_BENCH_SOURCES)
+  add_executable(liftoff_bench ${LIFTOFF_BENCH_SOURCES})
+  target_link_libraries(liftoff_bench PRIVATE liftoff benchmark::benchmark benchmark::benchmark_main)
+  target_compile_definitions(liftoff_bench PRIVATE LIFTOFF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

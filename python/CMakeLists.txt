@@ -1,0 +1,1 @@
+# The Python module is added by the Python issue; nothing here yet.

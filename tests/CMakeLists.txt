@@ -1,0 +1,15 @@
+find_package(GTest REQUIRED)
+file(GLOB LIFTOFF_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(liftoff_unit_tests ${LIFTOFF_UNIT_TESTS})
+target_link_libraries(liftoff_unit_tests PRIVATE liftoff GTest::gtest GTest::gtest_main)
+target_compile_definitions(liftoff_unit_tests PRIVATE LIFTOFF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+include(GoogleTest)
+gtest_discover_tests(liftoff_unit_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "LIFTOFF_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+
+# Command-line tests: shell scripts run against the built program.
+file(GLOB LIFTOFF_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script ${LIFTOFF_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name} COMMAND bash ${script} $<TARGET_FILE:liftoff_cli> ${PROJECT_SOURCE_DIR})
+endforeach()
