@@ -1,0 +1,28 @@
+#pragma once
+// Scalar types. Models are written once, templated on the scalar T, and run
+// either on double (simulation) or on AutoDiff (exact derivatives for the optimizer).
+#include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
+#include <cmath>
+
+namespace liftoff {
+
+template <class T>
+using Vec3 = Eigen::Matrix<T, 3, 1>;
+using Vec3d = Vec3<double>;
+
+// Maximum number of decision variables differentiated in one pass. A fixed
+// capacity keeps the derivative vectors on the stack (no heap allocation per operation).
+inline constexpr int kMaxDerivatives = 48;
+using DerivativeVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDerivatives, 1>;
+using AD = Eigen::AutoDiffScalar<DerivativeVector>;
+
+// The double value of any scalar.
+inline double value_of(double x) { return x; }
+inline double value_of(const AD& x) { return x.value(); }
+
+// Scalar conversion of a double constant (works for double and AD).
+template <class T>
+inline T constant(double x) { return T(x); }
+
+}  // namespace liftoff
