@@ -1,0 +1,139 @@
+// Small calculators: atmosphere, iip, elements, geodetic. Human output or --json.
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include <memory>
+
+#include "commands.hpp"
+#include "liftoff/atmosphere/atmosphere.hpp"
+#include "liftoff/earth/frames.hpp"
+#include "liftoff/io/yaml_reader.hpp"
+#include "liftoff/outputs/impact_point.hpp"
+#include "liftoff/outputs/orbital_elements.hpp"
+
+namespace liftoff::app {
+namespace {
+
+constexpr double kDeg = constants::deg;
+
+earth::EarthModel earth_named(const std::string& name) {
+  if (name == "wgs84") return earth::EarthModel::wgs84();
+  if (name == "sphere") return earth::EarthModel::sphere();
+  throw io::InputError(fmt::format("--earth: unknown model '{}' (use wgs84 or sphere)", name));
+}
+
+Vec3d vec(const std::vector<double>& v, const char* what) {
+  for (double x : v)
+    if (!std::isfinite(x)) throw io::InputError(fmt::format("{}: every component must be a finite number", what));
+  return Vec3d(v[0], v[1], v[2]);
+}
+
+void emit(bool json, const nlohmann::json& j, const std::string& human) {
+  if (json) fmt::print("{}\n", j.dump(2));
+  else fmt::print("{}", human);
+}
+
+nlohmann::json null_if_not_finite(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+}  // namespace
+
+void add_calculators(CLI::App& app, Action& action) {
+  struct Opts {
+    double altitude_m = 0, time_s = 0;
+    std::vector<double> r, v;
+    std::string earth = "wgs84";
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+
+  auto* atm = app.add_subcommand("atmosphere", "U.S. Standard Atmosphere 1976 at a geometric altitude");
+  atm->add_option("altitude_m", o->altitude_m, "geometric altitude [m]")->required();
+  atm->add_flag("--json", o->json, "print JSON");
+  atm->callback([o, &action] {
+    action = [o] {
+      if (!std::isfinite(o->altitude_m) || o->altitude_m < -5000.0)
+        throw io::InputError("altitude_m: must be a finite altitude of at least -5000 m");
+      const auto s = atmosphere::Us1976{}.at(o->altitude_m);
+      emit(o->json,
+           {{"altitude_m", o->altitude_m}, {"temperature_K", s.temperature_K}, {"pressure_Pa", s.pressure_Pa},
+            {"density_kg_m3", s.density_kg_m3}, {"speed_of_sound_m_s", s.speed_of_sound_m_s}},
+           fmt::format("US76 at {:.1f} m: T {:.3f} K, p {:.6g} Pa, rho {:.6g} kg/m^3, a {:.3f} m/s\n", o->altitude_m,
+                       s.temperature_K, s.pressure_Pa, s.density_kg_m3, s.speed_of_sound_m_s));
+      return 0;
+    };
+  });
+
+  auto* iip = app.add_subcommand("iip", "instantaneous impact point of an ECI state (Ahn & Roh 2012)");
+  iip->add_option("--r-eci", o->r, "position X Y Z [m]")->expected(3)->required();
+  iip->add_option("--v-eci", o->v, "inertial velocity VX VY VZ [m/s]")->expected(3)->required();
+  iip->add_option("--time", o->time_s, "time since lift-off (ECI = ECEF at 0) [s]");
+  iip->add_option("--earth", o->earth, "wgs84 (ellipsoid surface) or sphere (radius a)");
+  iip->add_flag("--json", o->json, "print JSON");
+  iip->callback([o, &action] {
+    action = [o] {
+      const auto e = earth_named(o->earth);
+      const Vec3d r = vec(o->r, "--r-eci"), v = vec(o->v, "--v-eci");
+      const auto p = o->earth == "sphere" ? outputs::analytic_iip(r, v, o->time_s, e, e.equatorial_radius_m)
+                                          : outputs::analytic_iip_ellipsoid(r, v, o->time_s, e);
+      if (!p) {
+        emit(o->json, {{"impact", nullptr}}, "no impact: orbital\n");
+        return 0;
+      }
+      emit(o->json,
+           {{"latitude_deg", p->latitude_rad / kDeg}, {"longitude_deg", p->longitude_rad / kDeg},
+            {"time_to_impact_s", p->time_to_impact_s}, {"central_angle_deg", p->central_angle_rad / kDeg}},
+           fmt::format("impact at {:.6f} deg N, {:.6f} deg E, {:.3f} s to go (range angle {:.4f} deg)\n",
+                       p->latitude_rad / kDeg, p->longitude_rad / kDeg, p->time_to_impact_s, p->central_angle_rad / kDeg));
+      return 0;
+    };
+  });
+
+  auto* el = app.add_subcommand("elements", "classical orbital elements of an ECI state");
+  el->add_option("--r-eci", o->r, "position X Y Z [m]")->expected(3)->required();
+  el->add_option("--v-eci", o->v, "inertial velocity VX VY VZ [m/s]")->expected(3)->required();
+  el->add_option("--earth", o->earth, "wgs84 or sphere (for GM and the radius of perigee/apogee altitudes)");
+  el->add_flag("--json", o->json, "print JSON");
+  el->callback([o, &action] {
+    action = [o] {
+      const auto e = earth_named(o->earth);
+      const Vec3d r = vec(o->r, "--r-eci"), v = vec(o->v, "--v-eci");
+      if (r.norm() < 1.0) throw io::InputError("--r-eci: the position must not be at the Earth's centre");
+      const auto k = outputs::orbital_elements(r, v, e.gm_m3_s2);
+      const double a = e.equatorial_radius_m;
+      nlohmann::json j = {{"semi_major_axis_m", null_if_not_finite(k.semi_major_axis_m)}, {"eccentricity", k.eccentricity},
+                          {"inclination_deg", k.inclination_rad / kDeg},
+                          {"raan_deg", k.raan_defined ? nlohmann::json(k.raan_rad / kDeg) : nlohmann::json(nullptr)},
+                          {"argument_of_perigee_deg", k.argument_of_perigee_defined ? nlohmann::json(k.argument_of_perigee_rad / kDeg) : nlohmann::json(nullptr)},
+                          {"true_anomaly_deg", k.true_anomaly_rad / kDeg}, {"perigee_altitude_m", k.perigee_radius_m - a},
+                          {"apogee_altitude_m", null_if_not_finite(k.apogee_radius_m - a)}};
+      emit(o->json, j,
+           fmt::format("a {:.3f} km, e {:.6f}, i {:.4f} deg, RAAN {}, arg. perigee {}, true anomaly {:.4f} deg\n"
+                       "perigee altitude {:.3f} km, apogee altitude {}\n",
+                       k.semi_major_axis_m / 1e3, k.eccentricity, k.inclination_rad / kDeg,
+                       k.raan_defined ? fmt::format("{:.4f} deg", k.raan_rad / kDeg) : "undefined (equatorial)",
+                       k.argument_of_perigee_defined ? fmt::format("{:.4f} deg", k.argument_of_perigee_rad / kDeg) : "undefined (circular)",
+                       k.true_anomaly_rad / kDeg, (k.perigee_radius_m - a) / 1e3,
+                       std::isfinite(k.apogee_radius_m) ? fmt::format("{:.3f} km", (k.apogee_radius_m - a) / 1e3) : "none (escape)"));
+      return 0;
+    };
+  });
+
+  auto* geo = app.add_subcommand("geodetic", "geodetic latitude, longitude and altitude of an ECEF position");
+  geo->add_option("--r-ecef", o->r, "position X Y Z [m]")->expected(3)->required();
+  geo->add_option("--earth", o->earth, "wgs84 or sphere");
+  geo->add_flag("--json", o->json, "print JSON");
+  geo->callback([o, &action] {
+    action = [o] {
+      const auto e = earth_named(o->earth);
+      const Vec3d r = vec(o->r, "--r-ecef");
+      if (r.norm() < 1e5) throw io::InputError("--r-ecef: too close to the Earth's centre for a geodetic position");
+      const auto g = earth::geodetic_from_ecef(r, e);
+      emit(o->json, {{"latitude_deg", g.latitude_rad / kDeg}, {"longitude_deg", g.longitude_rad / kDeg}, {"altitude_m", g.altitude_m}},
+           fmt::format("latitude {:.9f} deg, longitude {:.9f} deg, altitude {:.4f} m\n", g.latitude_rad / kDeg,
+                       g.longitude_rad / kDeg, g.altitude_m));
+      return 0;
+    };
+  });
+}
+
+}  // namespace liftoff::app

@@ -1,0 +1,50 @@
+// liftoff optimize MISSION.yaml --out DIR [--solver NAME]: problem P_I, verified by re-flight.
+#include <fmt/core.h>
+
+#include <memory>
+
+#include "commands.hpp"
+#include "liftoff/design/optimize.hpp"
+#include "liftoff/io/flight_report.hpp"
+#include "liftoff/io/mission_file.hpp"
+#include "print_tables.hpp"
+
+namespace liftoff::app {
+
+void add_optimize(CLI::App& app, Action& action) {
+  struct Opts {
+    std::string mission, out, solver;
+    bool quiet = false;
+    int max_iterations = 0;
+  };
+  auto o = std::make_shared<Opts>();
+  auto* cmd = app.add_subcommand("optimize", "simultaneous stage and trajectory optimisation (problem P_I)");
+  cmd->add_option("mission", o->mission, "mission file (YAML) with an optimize section")->required();
+  cmd->add_option("--out", o->out, "output directory (result.json, trajectory.csv)")->required();
+  cmd->add_option("--solver", o->solver, "ipopt or slsqp (default: the mission's, else ipopt)")
+      ->check(CLI::IsMember({"ipopt", "slsqp"}));
+  cmd->add_option("--max-iterations", o->max_iterations, "override the iteration limit");
+  cmd->add_flag("--quiet", o->quiet, "no iteration log");
+  cmd->callback([o, &action] {
+    action = [o] {
+      const Mission m = io::load_mission(o->mission);
+      if (!m.problem.present)
+        throw io::InputError(fmt::format("{}: optimize: missing (required for liftoff optimize)", o->mission));
+      design::LaunchProblem problem(m);
+      design::SolverOptions so;
+      so.max_iterations = o->max_iterations > 0 ? o->max_iterations : m.problem.max_iterations;
+      so.tolerance = m.problem.tolerance;
+      so.verbose = !o->quiet;
+      const std::string solver = o->solver.empty() ? m.problem.solver : o->solver;
+      const auto outcome = design::optimize(problem, solver, so);
+      nlohmann::json result = design::outcome_json(problem, outcome);
+      io::ensure_finite(result);
+      io::write_outputs(o->out, {{"trajectory.csv", io::trajectory_csv(outcome.flight, m)},
+                                 {"result.json", result.dump(2) + "\n"}});
+      print_optimization(result);
+      return outcome.status == "optimal" ? 0 : 1;
+    };
+  });
+}
+
+}  // namespace liftoff::app

@@ -1,0 +1,104 @@
+#include "print_tables.hpp"
+
+#include <fmt/core.h>
+
+namespace liftoff::app {
+namespace {
+std::string num(const nlohmann::json& j, const char* f = "{:.1f}") {
+  return j.is_number() ? fmt::format(fmt::runtime(f), j.get<double>()) : std::string("none");
+}
+}  // namespace
+
+void print_flight_summary(const nlohmann::json& s) {
+  fmt::print("{}\n", s.value("mission", std::string()));
+  fmt::print("  flight: {}\n", s["flight_status"].get<std::string>());
+  fmt::print("  lift-off mass {} kg, payload {} kg\n", num(s["liftoff_mass_kg"]), num(s["payload_mass_kg"]));
+  fmt::print("  V_f - V_i {} m/s, delta-v loss {} m/s, max q {} kPa at T+{} s\n", num(s["vf_minus_vi_m_s"]),
+             num(s["delta_v_loss_m_s"]), num(s["max_dynamic_pressure_Pa"].get<double>() / 1e3, "{:.2f}"),
+             num(s["max_dynamic_pressure_time_s"]));
+  fmt::print("  {:<10} {:>12} {:>12} {:>10} {:>9} {:>9} {:>8} {:>8} {:>7}\n", "stage", "m_s [kg]", "m_p [kg]",
+             "dv [m/s]", "burn [s]", "gravity", "drag", "press.", "tvc");
+  for (const auto& st : s["stages"])
+    fmt::print("  {:<10} {:>12.1f} {:>12.1f} {:>10.1f} {:>9.1f} {:>9.1f} {:>8.1f} {:>8.1f} {:>7.1f}\n",
+               st["name"].get<std::string>(), st["structural_mass_kg"].get<double>(),
+               st["propellant_mass_kg"].get<double>(), st["delta_v_m_s"].get<double>(),
+               st["burn_time_s"].get<double>(), st["losses_m_s"]["gravity"].get<double>(),
+               st["losses_m_s"]["drag"].get<double>(), st["losses_m_s"]["pressure"].get<double>(),
+               st["losses_m_s"]["tvc"].get<double>());
+  for (const auto& ev : s["events"]) {
+    const auto& iip = ev["iip"];
+    fmt::print("  T+{:>7.1f} s  {} {:<8} h {:>7.1f} km  v {:>7.1f} m/s  IIP {}\n", ev["time_s"].get<double>(),
+               ev["event"].get<std::string>(), ev["object"].get<std::string>(), ev["altitude_m"].get<double>() / 1e3,
+               ev["inertial_speed_m_s"].get<double>(),
+               iip.is_null() ? std::string("none (orbital)")
+                             : fmt::format("{:.3f} N {:.3f} E", iip["latitude_deg"].get<double>(), iip["longitude_deg"].get<double>()));
+  }
+  const auto& o = s["final_orbit"];
+  fmt::print("  final: T+{:.1f} s  h {:.3f} km  v {:.2f} m/s  gamma {:.4f} deg  i {:.4f} deg  perigee {} km  apogee {} km\n",
+             o["time_s"].get<double>(), o["altitude_m"].get<double>() / 1e3, o["inertial_speed_m_s"].get<double>(),
+             o["flight_path_angle_deg"].get<double>(), o["inclination_deg"].get<double>(),
+             num(o["perigee_altitude_m"].is_number() ? nlohmann::json(o["perigee_altitude_m"].get<double>() / 1e3) : o["perigee_altitude_m"]),
+             num(o["apogee_altitude_m"].is_number() ? nlohmann::json(o["apogee_altitude_m"].get<double>() / 1e3) : o["apogee_altitude_m"]));
+}
+
+}  // namespace liftoff::app
+
+namespace liftoff::app {
+
+void print_optimization(const nlohmann::json& r) {
+  auto list = [&](const char* key) {
+    std::string s = "[";
+    for (const auto& st : r["stages"]) s += fmt::format("{}{:.0f}", s.size() > 1 ? ", " : "", st[key].get<double>());
+    return s + "]";
+  };
+  fmt::print("\n{}\n", r["mission"].get<std::string>());
+  fmt::print("  status: {}   ({} {} iterations, {:.3f} s)\n", r["status"].get<std::string>(),
+             r["solver"]["name"].get<std::string>(), r["solver"]["iterations"].get<int>(),
+             r["solver"]["wall_time_s"].get<double>());
+  fmt::print("  {:<28} {}\n", "Parameter", "Simultaneous optimization");
+  fmt::print("  {:<28} {:.0f}\n", "V_f - V_i, m/s", r["vf_minus_vi_m_s"].get<double>());
+  fmt::print("  {:<28} {:.0f}\n", "delta-v loss, m/s", r["delta_v_loss_m_s"].get<double>());
+  fmt::print("  {:<28} {}\n", "delta-v_k, m/s", list("delta_v_m_s"));
+  fmt::print("  {:<28} {}\n", "m_s,k, kg", list("structural_mass_kg"));
+  fmt::print("  {:<28} {}\n", "m_p,k, kg", list("propellant_mass_kg"));
+  fmt::print("  {:<28} {:.0f}\n", "Lift-off mass, kg", r["liftoff_mass_kg"].get<double>());
+  fmt::print("  {:<28} {:.0f}\n", "Payload mass, kg", r["payload_mass_kg"].get<double>());
+  fmt::print("  {:<28} {:.2f} (true max on re-flight {:.2f})\n", "max dynamic pressure, kPa",
+             r["max_dynamic_pressure_Pa"].get<double>() / 1e3,
+             r["verification"]["true_max_dynamic_pressure_Pa"].get<double>() / 1e3);
+  for (const auto& ip : r["impact_points"])
+    if (!ip["latitude_deg"].is_null())
+      fmt::print("  IIP of {:<10} {:8.3f} N {:8.3f} E at T+{:.0f} s\n", ip["object"].get<std::string>(),
+                 ip["latitude_deg"].get<double>(), ip["longitude_deg"].get<double>(), ip["time_s"].get<double>());
+  fmt::print("\n  decision variables ({} at a bound marked *)\n", "those");
+  for (const auto& v : r["variables"])
+    fmt::print("   {} {:<36} {:>12.4f} {:<3} [{:.4g}, {:.4g}]\n", v["at_bound"].get<bool>() ? '*' : ' ',
+               v["name"].get<std::string>(), v["value"].get<double>(), v["unit"].get<std::string>(),
+               v["lower"].get<double>(), v["upper"].get<double>());
+  fmt::print("\n  constraints: value, bounds, margin, re-flown value\n");
+  for (const auto& c : r["constraints"]) {
+    auto n = [](const nlohmann::json& x) { return x.is_number() ? fmt::format("{:.6g}", x.get<double>()) : std::string("-"); };
+    double margin = 0;
+    if (c["value"].is_number()) {
+      const double v = c["value"].get<double>();
+      margin = 1e300;
+      if (c["lower"].is_number()) margin = std::min(margin, v - c["lower"].get<double>());
+      if (c["upper"].is_number()) margin = std::min(margin, c["upper"].get<double>() - v);
+    }
+    fmt::print("   {} {:<40} {:>12} [{}, {}] margin {:.4g}  re-flown {} {}\n", c["satisfied"].get<bool>() ? ' ' : '!',
+               c["name"].get<std::string>(), n(c["value"]), n(c["lower"]), n(c["upper"]), margin,
+               n(c["reflown_value"]), c["reflown_satisfied"].get<bool>() ? "ok" : "VIOLATED");
+  }
+  const auto& v = r["verification"];
+  fmt::print("\n  verification (adaptive re-flight): insertion position error {:.2f} m, speed {:.4f} m/s, "
+             "inclination {:.5f} deg; constraints {}\n",
+             v["insertion_position_error_m"].get<double>(), v["insertion_speed_error_m_s"].get<double>(),
+             v["insertion_inclination_error_deg"].get<double>(), v["constraints_hold"].get<bool>() ? "hold" : "DO NOT all hold");
+  if (!r["violated_constraints"].empty()) {
+    fmt::print("  violated at the best point found:");
+    for (const auto& n : r["violated_constraints"]) fmt::print(" '{}'", n.get<std::string>());
+    fmt::print("\n");
+  }
+}
+
+}  // namespace liftoff::app

@@ -1,0 +1,14 @@
+#pragma once
+// Human-readable tables printed by the commands.
+#include <nlohmann/json.hpp>
+
+namespace liftoff::app {
+
+void print_flight_summary(const nlohmann::json& summary);
+
+}  // namespace liftoff::app
+
+namespace liftoff::app {
+// The paper's Table 3 layout, then the variable and constraint reports.
+void print_optimization(const nlohmann::json& result);
+}  // namespace liftoff::app

@@ -1,0 +1,56 @@
+#pragma once
+// A nonlinear program as the solvers see it (pagmo's split of problem and optimiser):
+//   minimise f(x)  subject to  x_lo <= x <= x_hi,  g_lo <= g(x) <= g_hi
+// (an equality has g_lo == g_hi). Gradients are exact; the Jacobian is dense.
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace liftoff::design {
+
+class NlpProblem {
+ public:
+  virtual ~NlpProblem() = default;
+  virtual int num_variables() const = 0;
+  virtual int num_constraints() const = 0;
+  virtual void variable_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const = 0;
+  virtual void constraint_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const = 0;
+  virtual Eigen::VectorXd initial_point() const = 0;
+  virtual double objective(const Eigen::VectorXd& x) = 0;
+  virtual void constraints(const Eigen::VectorXd& x, Eigen::VectorXd& g) = 0;
+  virtual void gradient(const Eigen::VectorXd& x, Eigen::VectorXd& grad) = 0;
+  virtual void jacobian(const Eigen::VectorXd& x, Eigen::MatrixXd& jac) = 0;  // rows: constraints
+  virtual std::string variable_name(int i) const = 0;
+  virtual std::string constraint_name(int i) const = 0;
+};
+
+enum class SolveStatus { optimal, infeasible, iteration_limit, failed };
+const char* to_string(SolveStatus s);
+
+struct SolverOptions {
+  int max_iterations = 300;
+  double tolerance = 1e-7;         // optimality
+  double constraint_tolerance = 1e-6;  // scaled constraint violation
+  bool verbose = true;             // stream an iteration log to stderr
+};
+
+struct SolveResult {
+  SolveStatus status = SolveStatus::failed;
+  Eigen::VectorXd x;
+  double objective = 0.0;
+  double max_violation = 0.0;  // scaled
+  int iterations = 0;
+  int evaluations = 0;
+  std::string solver;
+  std::string message;
+};
+
+// The largest violation of the bounds g_lo <= g <= g_hi.
+double max_violation(const Eigen::VectorXd& g, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi);
+
+SolveResult solve_ipopt(NlpProblem& problem, const SolverOptions& options);
+SolveResult solve_slsqp(NlpProblem& problem, const SolverOptions& options);
+SolveResult solve(NlpProblem& problem, const std::string& solver, const SolverOptions& options);
+
+}  // namespace liftoff::design

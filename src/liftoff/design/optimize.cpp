@@ -1,0 +1,190 @@
+#include "liftoff/design/optimize.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+
+#include "liftoff/flight/simulate.hpp"
+#include "liftoff/io/flight_report.hpp"
+#include "liftoff/outputs/orbital_elements.hpp"
+
+namespace liftoff::design {
+namespace {
+
+constexpr double kDeg = constants::deg;
+
+// Acceptance tolerance of a constraint row, in its physical unit.
+double tolerance_of(const Constraint& c, const OrbitTarget& o) {
+  switch (c.kind) {
+    case ConstraintKind::altitude:
+    case ConstraintKind::semi_major_axis:
+    case ConstraintKind::perigee_altitude:
+    case ConstraintKind::apogee_altitude: return o.altitude_tolerance_m;
+    case ConstraintKind::flight_path_angle:
+    case ConstraintKind::inclination:
+    case ConstraintKind::raan:
+    case ConstraintKind::argument_of_perigee: return o.angle_tolerance_rad;
+    case ConstraintKind::inertial_speed:
+    case ConstraintKind::circular_speed: return o.speed_tolerance_m_s;
+    case ConstraintKind::eccentricity: return 1e-4;
+    case ConstraintKind::iip_latitude:
+    case ConstraintKind::iip_longitude: return 1e-4 * kDeg;
+    default: return 1e-3 * std::max(std::abs(c.upper), std::abs(c.lower)) * (std::isfinite(c.upper) || std::isfinite(c.lower));
+  }
+}
+
+bool within(double v, double lo, double hi, double tol) { return v >= lo - tol && v <= hi + tol; }
+
+}  // namespace
+
+OptimizationOutcome optimize(LaunchProblem& problem, const std::string& solver, const SolverOptions& options) {
+  OptimizationOutcome out;
+  const auto t0 = std::chrono::steady_clock::now();
+  out.solve = solve(problem, solver, options);
+  out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Mission& m = problem.mission();
+  out.inputs = problem.inputs_at(out.solve.x);
+  out.flight = flight::simulate(m, out.inputs);
+  flight::SimulationOptions ref;
+  ref.adaptive = true;
+  ref.output_step_s = 0.25;
+  out.reflown = flight::simulate(m, out.inputs, ref);
+
+  if (out.flight.ok() && out.reflown.ok()) {
+    out.insertion_position_error_m = (out.flight.final.r_eci - out.reflown.final.r_eci).norm();
+    out.insertion_speed_error_m_s = std::abs(out.flight.final.v_eci.norm() - out.reflown.final.v_eci.norm());
+    out.insertion_inclination_error_deg =
+        std::abs(outputs::inclination(out.flight.final.r_eci, out.flight.final.v_eci) -
+                 outputs::inclination(out.reflown.final.r_eci, out.reflown.final.v_eci)) / kDeg;
+  }
+  for (const auto& s : out.reflown.samples)
+    out.reflown_max_dynamic_pressure_Pa = std::max(out.reflown_max_dynamic_pressure_Pa, s.dynamic_pressure_Pa);
+
+  // Constraint rows: per-sample path constraints are reported as one row (their maximum);
+  // on the re-flown trajectory the maximum over its dense samples.
+  const auto& cons = problem.constraint_list();
+  std::vector<double> values = out.flight.ok() ? problem.constraint_values(out.flight, out.inputs) : std::vector<double>(cons.size(), NAN);
+  std::map<std::string, std::size_t> group_row;
+  for (std::size_t i = 0; i < cons.size(); ++i) {
+    const Constraint& c = cons[i];
+    const double tol = tolerance_of(c, m.problem.orbit);
+    const bool ok = std::isfinite(values[i]) && within(values[i], c.lower, c.upper, tol);
+    if (c.group.empty() || c.group == "orbit") {
+      out.constraints.push_back({c.name, values[i], c.lower, c.upper, ok, NAN, false});
+    } else {
+      auto it = group_row.find(c.group);
+      if (it == group_row.end()) {
+        group_row[c.group] = out.constraints.size();
+        out.constraints.push_back({c.group, values[i], c.lower, c.upper, ok, NAN, false});
+      } else {
+        auto& row = out.constraints[it->second];
+        row.value = std::max(row.value, values[i]);
+        row.satisfied = row.satisfied && ok;
+      }
+    }
+  }
+  // Re-flown values: orbit and impact rows from its events and final state; path maxima from
+  // its dense samples.
+  if (out.reflown.ok()) {
+    std::vector<double> rv(cons.size(), NAN);
+    for (std::size_t i = 0; i < cons.size(); ++i) {
+      const auto k = cons[i].kind;
+      if (k == ConstraintKind::dynamic_pressure || k == ConstraintKind::q_alpha || k == ConstraintKind::axial_acceleration) continue;
+      rv[i] = 0;  // filled below
+    }
+    // Evaluate with a fixed-step-shaped sample list: use the problem's evaluator on a copy
+    // whose samples are the dense ones, then reduce.
+    flight::FlightResult<double> dense = out.reflown;
+    double qmax = 0, qamax = 0, axmax = 0;
+    for (const auto& s : dense.samples) {
+      qmax = std::max(qmax, s.dynamic_pressure_Pa);
+      qamax = std::max(qamax, s.dynamic_pressure_Pa * s.alpha_rad);
+      axmax = std::max(axmax, s.axial_acceleration_m_s2);
+    }
+    dense.samples.resize(std::max(dense.samples.size(), problem.required_samples()));
+    const std::vector<double> all = problem.constraint_values(dense, out.inputs);
+    std::size_t row = 0;
+    std::map<std::string, bool> group_done;
+    for (std::size_t i = 0; i < cons.size(); ++i) {
+      const Constraint& c = cons[i];
+      double v = all[i];
+      if (c.kind == ConstraintKind::dynamic_pressure) v = qmax;
+      if (c.kind == ConstraintKind::q_alpha) v = qamax;
+      if (c.kind == ConstraintKind::axial_acceleration) v = axmax;
+      const bool grouped = !(c.group.empty() || c.group == "orbit");
+      if (grouped && group_done[c.group]) continue;
+      if (grouped) group_done[c.group] = true;
+      auto& r = out.constraints[row++];
+      r.reflown_value = v;
+      // Path maxima between the optimizer's nodes may exceed the bound slightly: 0.5 % is allowed.
+      const double tol = grouped ? 5e-3 * c.upper : tolerance_of(c, m.problem.orbit);
+      r.reflown_satisfied = within(v, c.lower, c.upper, tol);
+    }
+  }
+  out.reflown_constraints_hold = out.reflown.ok();
+  for (const auto& r : out.constraints) {
+    if (!r.satisfied) out.violated.push_back(r.name);
+    out.reflown_constraints_hold = out.reflown_constraints_hold && r.reflown_satisfied;
+  }
+  out.status = to_string(out.solve.status);
+  if (!out.flight.ok()) out.status = "failed";
+  if (out.status == std::string("optimal") && !out.violated.empty()) out.status = "infeasible";
+  return out;
+}
+
+nlohmann::json outcome_json(const LaunchProblem& problem, const OptimizationOutcome& o) {
+  const Mission& m = problem.mission();
+  nlohmann::json j = io::flight_json(o.flight, m, o.inputs);
+  j["status"] = o.status;
+  j["objective"] = m.problem.objective == Objective::min_liftoff_mass ? "min_liftoff_mass"
+                   : m.problem.objective == Objective::max_payload ? "max_payload" : "max_final_mass";
+  auto unit = [](const std::string& name, double v) -> nlohmann::json {
+    if (!std::isfinite(v)) return nullptr;
+    return name.find("[rad]") != std::string::npos ? v / kDeg : v;
+  };
+  auto display = [](std::string name) {
+    const auto p = name.find("[rad]");
+    if (p != std::string::npos) name.replace(p, 5, "[deg]");
+    const auto q = name.find("[Pa rad]");
+    if (q != std::string::npos) name.replace(q, 8, "[Pa deg]");
+    return name;
+  };
+  j["constraints"] = nlohmann::json::array();
+  for (const auto& c : o.constraints) {
+    const bool qa = c.name.find("[Pa rad]") != std::string::npos;
+    auto u = [&](double v) -> nlohmann::json { return qa && std::isfinite(v) ? nlohmann::json(v * kDeg) : unit(c.name, v); };
+    j["constraints"].push_back({{"name", display(c.name)}, {"value", u(c.value)}, {"lower", u(c.lower)}, {"upper", u(c.upper)},
+                                {"satisfied", c.satisfied}, {"reflown_value", u(c.reflown_value)},
+                                {"reflown_satisfied", c.reflown_satisfied}});
+  }
+  j["violated_constraints"] = o.violated;
+  j["solver"] = {{"name", o.solve.solver}, {"iterations", o.solve.iterations}, {"evaluations", problem.evaluations()},
+                 {"wall_time_s", o.wall_time_s}, {"message", o.solve.message},
+                 {"max_scaled_violation", o.solve.max_violation}};
+  j["verification"] = {{"integrator", "adaptive Dormand-Prince 5(4), rtol 1e-11"},
+                       {"flight_status", o.reflown.ok() ? "completed" : o.reflown.message},
+                       {"insertion_position_error_m", o.insertion_position_error_m},
+                       {"insertion_speed_error_m_s", o.insertion_speed_error_m_s},
+                       {"insertion_inclination_error_deg", o.insertion_inclination_error_deg},
+                       {"true_max_dynamic_pressure_Pa", o.reflown_max_dynamic_pressure_Pa},
+                       {"constraints_hold", o.reflown_constraints_hold}};
+  Eigen::VectorXd lo, hi;
+  problem.variable_bounds(lo, hi);
+  j["variables"] = nlohmann::json::array();
+  const auto& vars = problem.variables();
+  for (std::size_t i = 0; i < vars.size(); ++i) {
+    const auto& v = vars[i];
+    const bool angle = v.kind == VariableKind::pitch || v.kind == VariableKind::yaw;
+    const double f = angle ? 1.0 / kDeg : v.scale;
+    const double x = o.solve.x(i);
+    const double span = hi(i) - lo(i);
+    j["variables"].push_back({{"name", v.name}, {"value", x * f}, {"lower", lo(i) * f}, {"upper", hi(i) * f},
+                              {"unit", angle ? "deg" : v.kind == VariableKind::duration ? "s" : "kg"},
+                              {"at_bound", std::min(x - lo(i), hi(i) - x) < 1e-6 * span}});
+  }
+  return j;
+}
+
+}  // namespace liftoff::design

@@ -1,0 +1,73 @@
+#pragma once
+// What the optimizer is asked (paper problem P_I, eqs. 21-28), as declared in the
+// mission file. The NLP itself is built from this by design/problem.
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace liftoff::design {
+
+enum class Objective {
+  min_liftoff_mass,  // eq. 21 (minimise m_lift-off / m_PL for a given payload)
+  max_payload,       // fixed vehicle: maximise the payload mass
+  max_final_mass     // fixed vehicle: maximise the mass at cut-off (free cut-off time)
+};
+
+struct Bound {
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+  bool is_set() const { return std::isfinite(lower) || std::isfinite(upper); }
+};
+
+// Orbit insertion (eq. 24) and more general element constraints, at the end of the last phase.
+// Angles that are undefined for the target (RAAN of an equatorial orbit, argument of
+// perigee of a circular one) are refused by the loader.
+struct OrbitTarget {
+  std::optional<double> altitude_m;              // geodetic altitude at insertion [m]
+  std::optional<double> flight_path_angle_rad;   // inertial [rad]
+  std::optional<double> inertial_speed_m_s;      // [m/s]
+  bool circular_speed = false;                   // |v| = sqrt(GM/|r|)
+  std::optional<double> inclination_rad;         // [rad]
+  std::optional<double> semi_major_axis_m;
+  std::optional<double> eccentricity;
+  std::optional<double> raan_rad;
+  std::optional<double> argument_of_perigee_rad;
+  std::optional<double> perigee_altitude_m;      // above the equatorial radius [m]
+  std::optional<double> apogee_altitude_m;       // above the equatorial radius [m]
+  // Acceptance tolerances used when reporting "satisfied" (the solver drives them to ~0).
+  double altitude_tolerance_m = 100.0;
+  double angle_tolerance_rad = 0.01 * 3.14159265358979323846 / 180.0;
+  double speed_tolerance_m_s = 1.0;
+};
+
+// Eqs. 27-28: bounds on the IIP of a separated object, at its separation.
+struct ImpactConstraint {
+  std::string object;    // an element name or the fairing's name
+  Bound latitude_rad;    // geodetic [rad]
+  Bound longitude_rad;   // [rad]
+};
+
+struct ProblemSpec {
+  bool present = false;
+  Objective objective = Objective::min_liftoff_mass;
+  std::vector<std::string> sized_elements;    // elements whose structural mass is a variable
+  double structural_mass_min_factor = 0.3;    // bounds relative to the initial guess
+  double structural_mass_max_factor = 3.0;
+  double pitch_min_rad = -10.0 * 3.14159265358979323846 / 180.0;
+  double pitch_max_rad = 90.0 * 3.14159265358979323846 / 180.0;
+  double yaw_range_rad = 60.0 * 3.14159265358979323846 / 180.0;  // +- around the initial guess
+  double payload_max_factor = 3.0;            // max_payload: upper bound on payload / initial
+  OrbitTarget orbit;
+  std::optional<double> max_dynamic_pressure_Pa;     // eq. 26
+  std::optional<double> max_q_alpha_Pa_rad;          // structural load
+  std::optional<double> max_axial_acceleration_m_s2;
+  std::vector<ImpactConstraint> impacts;
+  bool launch_southward = false;               // initial-guess azimuth: the southbound solution
+  std::string solver = "ipopt";
+  int max_iterations = 300;
+  double tolerance = 1e-7;
+};
+
+}  // namespace liftoff::design

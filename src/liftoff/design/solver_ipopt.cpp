@@ -1,0 +1,157 @@
+// IPOPT adapter (Debian coinor-libipopt-dev): interior point, limited-memory Hessian.
+#include <IpIpoptApplication.hpp>
+#include <IpTNLP.hpp>
+#include <fmt/core.h>
+
+#include <cstdio>
+
+#include "liftoff/design/nlp.hpp"
+
+namespace liftoff::design {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+class Adapter : public Ipopt::TNLP {
+ public:
+  Adapter(NlpProblem& p, const SolverOptions& o) : p_(p), o_(o) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
+    n = p_.num_variables();
+    m = p_.num_constraints();
+    nnz_jac = n * m;  // dense: every mass and angle reaches every output
+    nnz_h = 0;
+    style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl, Number* gu) override {
+    Eigen::VectorXd lo, hi, clo, chi;
+    p_.variable_bounds(lo, hi);
+    p_.constraint_bounds(clo, chi);
+    for (Index i = 0; i < n; ++i) xl[i] = lo(i), xu[i] = hi(i);
+    for (Index i = 0; i < m; ++i) gl[i] = std::isfinite(clo(i)) ? clo(i) : -2e19, gu[i] = std::isfinite(chi(i)) ? chi(i) : 2e19;
+    return true;
+  }
+  bool get_starting_point(Index n, bool init_x, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+    if (init_x) {
+      const Eigen::VectorXd x0 = p_.initial_point();
+      for (Index i = 0; i < n; ++i) x[i] = x0(i);
+    }
+    return true;
+  }
+  // A trial point whose flight fails returns false: IPOPT then shortens its step.
+  template <class F>
+  bool guarded(F&& f) {
+    try {
+      return f();
+    } catch (const std::exception& e) {
+      if (o_.verbose) fmt::print(stderr, "  (trial point rejected: {})\n", e.what());
+      return false;
+    }
+  }
+  bool eval_f(Index n, const Number* x, bool, Number& f) override {
+    return guarded([&] {
+      f = p_.objective(Eigen::Map<const Eigen::VectorXd>(x, n));
+      return std::isfinite(f);
+    });
+  }
+  bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
+    return guarded([&] { return grad_f(n, x, g); });
+  }
+  bool grad_f(Index n, const Number* x, Number* g) {
+    Eigen::VectorXd grad;
+    p_.gradient(Eigen::Map<const Eigen::VectorXd>(x, n), grad);
+    for (Index i = 0; i < n; ++i) g[i] = grad(i);
+    return grad.allFinite();
+  }
+  bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    return guarded([&] { return g_of(n, x, m, g); });
+  }
+  bool g_of(Index n, const Number* x, Index m, Number* g) {
+    Eigen::VectorXd gv;
+    p_.constraints(Eigen::Map<const Eigen::VectorXd>(x, n), gv);
+    for (Index i = 0; i < m; ++i) g[i] = gv(i);
+    return gv.allFinite();
+  }
+  bool eval_jac_g(Index n, const Number* x, bool, Index m, Index, Index* rows, Index* cols, Number* values) override {
+    if (!values) {
+      for (Index i = 0, k = 0; i < m; ++i)
+        for (Index j = 0; j < n; ++j, ++k) rows[k] = i, cols[k] = j;
+      return true;
+    }
+    return guarded([&] {
+      Eigen::MatrixXd jac;
+      p_.jacobian(Eigen::Map<const Eigen::VectorXd>(x, n), jac);
+      for (Index i = 0, k = 0; i < m; ++i)
+        for (Index j = 0; j < n; ++j, ++k) values[k] = jac(i, j);
+      return jac.allFinite();
+    });
+  }
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj, Number inf_pr, Number inf_du, Number,
+                             Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    iterations_ = iter;
+    if (o_.verbose) fmt::print(stderr, "  ipopt {:4d}  objective {:.8f}  violation {:.3e}  dual {:.3e}\n", iter, obj, inf_pr, inf_du);
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*, const Number*, Index,
+                         const Number*, const Number*, Number obj, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    status_ = status;
+    x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    obj_ = obj;
+  }
+
+  NlpProblem& p_;
+  SolverOptions o_;
+  int iterations_ = 0;
+  Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
+  Eigen::VectorXd x_;
+  double obj_ = 0.0;
+};
+
+}  // namespace
+
+SolveResult solve_ipopt(NlpProblem& problem, const SolverOptions& options) {
+  Ipopt::SmartPtr<Adapter> nlp = new Adapter(problem, options);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("sb", "yes");  // no banner
+  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  app->Options()->SetNumericValue("tol", options.tolerance);
+  app->Options()->SetNumericValue("constr_viol_tol", options.constraint_tolerance);
+  app->Options()->SetNumericValue("acceptable_tol", 1e-5);
+  app->Options()->SetIntegerValue("max_iter", options.max_iterations);
+  app->Options()->SetStringValue("mu_strategy", "adaptive");
+  app->Options()->SetStringValue("nlp_scaling_method", "none");  // the problem scales itself
+  SolveResult r;
+  r.solver = "ipopt";
+  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    r.message = "IPOPT failed to initialise";
+    return r;
+  }
+  const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
+  r.iterations = nlp->iterations_;
+  r.x = nlp->x_.size() ? nlp->x_ : problem.initial_point();
+  r.objective = problem.objective(r.x);
+  Eigen::VectorXd g, lo, hi;
+  problem.constraints(r.x, g);
+  problem.constraint_bounds(lo, hi);
+  r.max_violation = max_violation(g, lo, hi);
+  switch (st) {
+    case Ipopt::Solve_Succeeded:
+    case Ipopt::Solved_To_Acceptable_Level: r.status = SolveStatus::optimal; break;
+    case Ipopt::Infeasible_Problem_Detected:
+    case Ipopt::Restoration_Failed: r.status = SolveStatus::infeasible; break;
+    case Ipopt::Maximum_Iterations_Exceeded:
+    case Ipopt::Maximum_CpuTime_Exceeded: r.status = SolveStatus::iteration_limit; break;
+    default: r.status = SolveStatus::failed; break;
+  }
+  r.message = fmt::format("IPOPT return status {}", static_cast<int>(st));
+  if (r.status == SolveStatus::optimal && r.max_violation > 10 * options.constraint_tolerance)
+    r.status = SolveStatus::infeasible;
+  return r;
+}
+
+}  // namespace liftoff::design

@@ -1,0 +1,125 @@
+#pragma once
+// The equations of motion of one phase (paper eqs. 9-19), written once for any scalar.
+#include <cmath>
+
+#include "liftoff/atmosphere/atmosphere.hpp"
+#include "liftoff/earth/frames.hpp"
+#include "liftoff/earth/gravity.hpp"
+#include "liftoff/flight/records.hpp"
+#include "liftoff/flight/steering.hpp"
+#include "liftoff/vehicle/drag_table.hpp"
+
+namespace liftoff::flight {
+
+// State: r_eci [m] (0-2), v_eci [m/s] (3-5), loss integrals [m/s] (6-9: gravity, drag,
+// pressure, TVC). Mass is linear in time within a phase (constant flows) and not a state.
+template <class T>
+using State = Eigen::Matrix<T, 10, 1>;
+
+// What stays constant during a phase.
+template <class T>
+struct PhaseContext {
+  const earth::EarthModel* earth = nullptr;
+  const atmosphere::Atmosphere* atmosphere = nullptr;
+  double vacuum_thrust_N = 0.0;      // sum of v_ex * mdot over the burning units
+  double mass_flow_kg_s = 0.0;       // sum of mdot
+  double exit_area_m2 = 0.0;         // sum of A_e
+  const vehicle::DragTable* drag = nullptr;
+  double reference_area_m2 = 0.0;
+  T start_time_s = T(0.0);
+  T duration_s = T(1.0);
+  T start_mass_kg = T(0.0);
+  SteeringProfile<T> steering;
+};
+
+template <class T>
+T mass_at(const PhaseContext<T>& c, const T& tau_s) {
+  return c.start_mass_kg - c.mass_flow_kg_s * tau_s;  // eq. 16 with eq. 11 integrated
+}
+
+// Right-hand side at phase time tau. Fills `sample` when given (flight status, Table 1).
+template <class T>
+void phase_dynamics(const PhaseContext<T>& c, const T& tau_s, const State<T>& y, State<T>& dy,
+                    StepSample<T>* sample) {
+  using std::sqrt; using std::cos; using std::atan2;
+  const Vec3<T> r = y.template segment<3>(0);
+  const Vec3<T> v = y.template segment<3>(3);
+  const T t = c.start_time_s + tau_s;
+  const T m = mass_at(c, tau_s);
+
+  // Altitude above the ellipsoid, atmosphere (which turns with the Earth).
+  const Vec3<T> r_ecef = earth::ecef_from_eci(r, t, *c.earth);
+  const earth::Geodetic<T> geo = earth::geodetic_from_ecef(r_ecef, *c.earth);
+  const atmosphere::AtmosphereState<T> air = atmosphere::evaluate(*c.atmosphere, geo.altitude_m);
+  const Vec3<T> v_rel = earth::relative_velocity_eci(r, v, *c.earth);
+  const T v_rel_norm = sqrt(v_rel.squaredNorm() + 1e-12);  // smooth at rest on the pad
+  const T mach = v_rel_norm / air.speed_of_sound_m_s;
+  const T q = 0.5 * air.density_kg_m3 * v_rel_norm * v_rel_norm;
+
+  // Thrust direction from the steering law.
+  const earth::EnuBasis<T> local = earth::geocentric_enu_basis(r);
+  Vec3<T> e_thrust;
+  Attitude<T> att{T(0.0), T(0.0)};
+  switch (c.steering.kind) {
+    case SteeringKind::vertical: e_thrust = local.up; break;
+    case SteeringKind::gravity_turn: e_thrust = v_rel / v_rel_norm; break;
+    case SteeringKind::hold: e_thrust = c.steering.hold_direction_eci; break;
+    case SteeringKind::pitch_yaw:
+      att = interpolate_attitude(c.steering, T(tau_s / c.duration_s));
+      e_thrust = direction_from_attitude(local, att.pitch_rad, att.yaw_rad);
+      break;
+  }
+
+  // Forces: eq. 17 (thrust), eq. 18 (drag), eq. 19 (gravity).
+  const T thrust = c.mass_flow_kg_s > 0.0 ? c.vacuum_thrust_N - c.exit_area_m2 * air.pressure_Pa
+                                           : T(0.0);
+  const T cd = c.drag->cd_at(mach);
+  const T drag_over_v = 0.5 * air.density_kg_m3 * cd * c.reference_area_m2 * v_rel_norm;
+  const Vec3<T> f_drag = -drag_over_v * v_rel;
+  const Vec3<T> g = earth::gravity_acceleration(r, *c.earth);
+
+  dy.template segment<3>(0) = v;                                   // eq. 9
+  dy.template segment<3>(3) = (thrust * e_thrust + f_drag) / m + g;  // eq. 10
+
+  const T v_norm = v.norm();
+  const T sin_gamma = r.dot(v) / (r.norm() * v_norm);
+  const T cos_delta = e_thrust.dot(v) / v_norm;                    // thrust vs inertial velocity
+  const T drag = drag_over_v * v_rel_norm;
+  dy(6) = g.norm() * sin_gamma;                                    // eq. 14 gravity
+  dy(7) = drag / m;                                                // eq. 13 drag
+  dy(8) = c.mass_flow_kg_s > 0.0 ? air.pressure_Pa * c.exit_area_m2 / m : T(0.0);  // eq. 12
+  dy(9) = thrust * (1.0 - cos_delta) / m;                          // eq. 15 TVC
+
+  if (sample) {
+    sample->time_s = t;
+    sample->r_eci = r;
+    sample->v_eci = v;
+    sample->mass_kg = m;
+    sample->altitude_m = geo.altitude_m;
+    sample->dynamic_pressure_Pa = q;
+    sample->mach = mach;
+    sample->thrust_N = thrust;
+    sample->drag_N = drag;
+    // Angle of attack: zero by construction in a gravity turn (and its derivative too).
+    if (c.steering.kind == SteeringKind::gravity_turn || value_of(v_rel_norm) < 1e-3) {
+      sample->alpha_rad = T(0.0);
+    } else {
+      using std::atan2;
+      const Vec3<T> cr = e_thrust.cross(v_rel);
+      const T cr2 = cr.squaredNorm();
+      sample->alpha_rad = value_of(cr2) > 1e-20 ? T(atan2(T(sqrt(cr2)), T(e_thrust.dot(v_rel)))) : T(0.0);
+    }
+    sample->axial_acceleration_m_s2 = (thrust - drag * cos(sample->alpha_rad)) / m;
+    if (c.steering.kind == SteeringKind::pitch_yaw) {
+      sample->pitch_rad = att.pitch_rad;
+      sample->yaw_rad = att.yaw_rad;
+    } else {
+      const Attitude<T> a = attitude_from_direction(local, e_thrust, 0.0);
+      sample->pitch_rad = a.pitch_rad;
+      sample->yaw_rad = a.yaw_rad;
+    }
+    sample->losses = {y(6), y(7), y(8), y(9)};
+  }
+}
+
+}  // namespace liftoff::flight

@@ -1,0 +1,322 @@
+#include "liftoff/flight/simulate.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <boost/numeric/odeint.hpp>
+#include <cmath>
+#include <type_traits>
+
+#include "liftoff/flight/dynamics.hpp"
+#include "liftoff/mission/mission.hpp"
+
+namespace liftoff::flight {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Which element a phase books its delta-v and losses to: its first burning stage,
+// else its first burning element, else (coast) the lowest stage still attached.
+int stage_of_record(const Mission& m, const Phase& p, const std::vector<bool>& attached) {
+  for (int e : p.burning)
+    if (m.vehicle.elements[e].kind == vehicle::ElementKind::stage) return e;
+  if (!p.burning.empty()) return p.burning.front();
+  for (std::size_t e = 0; e < attached.size(); ++e)
+    if (attached[e] && m.vehicle.elements[e].kind == vehicle::ElementKind::stage)
+      return static_cast<int>(e);
+  return -1;
+}
+
+// The drag of the vehicle is that of its lowest attached stage.
+int aero_element(const Mission& m, const std::vector<bool>& attached) {
+  for (std::size_t e = 0; e < attached.size(); ++e)
+    if (attached[e] && m.vehicle.elements[e].kind == vehicle::ElementKind::stage)
+      return static_cast<int>(e);
+  return -1;
+}
+
+template <class T>
+void rk4_phase(const PhaseContext<T>& c, State<T>& y, int steps, int phase_index,
+               std::vector<StepSample<T>>* samples, bool* hit_ground, double ground_altitude_m) {
+  const T h = c.duration_s / double(steps);
+  State<T> k1, k2, k3, k4, yt;
+  StepSample<T> s;
+  for (int i = 0; i < steps; ++i) {
+    const T tau = h * double(i);
+    phase_dynamics(c, tau, y, k1, &s);
+    if (samples) {
+      s.phase = phase_index;
+      samples->push_back(s);
+    }
+    if (value_of(s.altitude_m) < ground_altitude_m && value_of(c.start_time_s + tau) > 1.0) {
+      *hit_ground = true;
+      return;
+    }
+    yt = y + (0.5 * h) * k1;
+    phase_dynamics(c, T(tau + 0.5 * h), yt, k2, static_cast<StepSample<T>*>(nullptr));
+    yt = y + (0.5 * h) * k2;
+    phase_dynamics(c, T(tau + 0.5 * h), yt, k3, static_cast<StepSample<T>*>(nullptr));
+    yt = y + h * k3;
+    phase_dynamics(c, T(tau + h), yt, k4, static_cast<StepSample<T>*>(nullptr));
+    y += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+}
+
+// Accuracy reference: adaptive Dormand-Prince 5(4) with dense output (Boost.Odeint).
+void adaptive_phase(const PhaseContext<double>& c, State<double>& y, int phase_index,
+                    const SimulationOptions& o, std::vector<StepSample<double>>* samples,
+                    bool* hit_ground, double ground_altitude_m) {
+  using namespace boost::numeric::odeint;
+  using Arr = std::array<double, 10>;
+  Arr x;
+  for (int i = 0; i < 10; ++i) x[i] = y(i);
+  auto rhs = [&](const Arr& xa, Arr& dxa, double tau) {
+    State<double> ys, dys;
+    for (int i = 0; i < 10; ++i) ys(i) = xa[i];
+    phase_dynamics(c, tau, ys, dys, static_cast<StepSample<double>*>(nullptr));
+    for (int i = 0; i < 10; ++i) dxa[i] = dys(i);
+  };
+  std::vector<double> times;
+  const int n = std::max(1, static_cast<int>(std::ceil(c.duration_s / o.output_step_s)));
+  for (int i = 0; i <= n; ++i) times.push_back(c.duration_s * i / n);
+  auto stepper = make_dense_output(o.absolute_tolerance, o.relative_tolerance,
+                                   runge_kutta_dopri5<Arr>());
+  bool stop = false;
+  auto observer = [&](const Arr& xa, double tau) {
+    if (stop || tau >= c.duration_s) return;  // the phase end is sampled by the caller
+    State<double> ys, dys;
+    for (int i = 0; i < 10; ++i) ys(i) = xa[i];
+    StepSample<double> s;
+    phase_dynamics(c, tau, ys, dys, &s);
+    s.phase = phase_index;
+    if (samples) samples->push_back(s);
+    if (s.altitude_m < ground_altitude_m && c.start_time_s + tau > 1.0) stop = *hit_ground = true;
+  };
+  integrate_times(stepper, rhs, x, times.begin(), times.end(), c.duration_s / n / 4.0, observer);
+  for (int i = 0; i < 10; ++i) y(i) = x[i];
+}
+
+template <class T>
+StateRecord<T> record(const T& t, const State<T>& y, const T& m) {
+  StateRecord<T> s;
+  s.time_s = t;
+  s.r_eci = y.template segment<3>(0);
+  s.v_eci = y.template segment<3>(3);
+  s.mass_kg = m;
+  s.losses = {y(6), y(7), y(8), y(9)};
+  return s;
+}
+
+}  // namespace
+
+std::vector<int> resolve_step_counts(const Mission& m, const FlightInputs<double>& in) {
+  std::vector<int> counts;
+  std::vector<double> consumed(m.vehicle.elements.size(), 0.0);
+  bool first_stage_attached = true;  // the atmospheric bound applies while stage 1 flies
+  for (std::size_t p = 0; p < m.phases.size(); ++p) {
+    const Phase& ph = m.phases[p];
+    double duration = in.duration_s[p];
+    if (ph.duration_kind == DurationKind::burnout) {
+      const auto& el = m.vehicle.elements[ph.burnout_element];
+      duration = (el.propellant_mass_kg(in.structural_mass_kg[ph.burnout_element]) -
+                  consumed[ph.burnout_element]) / el.engine.mass_flow_kg_s;
+    }
+    for (int e : ph.burning) consumed[e] += m.vehicle.elements[e].engine.mass_flow_kg_s * duration;
+    const double max_step = first_stage_attached ? m.integration.max_step_atmosphere_s
+                                                 : m.integration.max_step_vacuum_s;
+    int n = ph.steps > 0 ? ph.steps : static_cast<int>(std::ceil(std::max(duration, 1e-3) / max_step));
+    // Steps align with steering nodes, so no RK4 step straddles a kink of the profile.
+    if (ph.steering.kind == SteeringKind::pitch_yaw) {
+      const int nodes = static_cast<int>(ph.steering.pitch_rad.size());
+      n = ((n + nodes - 1) / nodes) * nodes;
+    }
+    counts.push_back(std::max(n, 1));
+    for (const Event& ev : ph.events)
+      if (ev.kind == EventKind::separate && ev.element == 0) first_stage_attached = false;
+  }
+  return counts;
+}
+
+template <class T>
+FlightResult<T> simulate(const Mission& m, const FlightInputs<T>& in, const SimulationOptions& o) {
+  FlightResult<T> res;
+  const auto& elements = m.vehicle.elements;
+  const std::size_t ne = elements.size();
+  const atmosphere::Atmosphere atm = atmosphere::make_atmosphere(m.atmosphere_settings);
+
+  FlightInputs<double> in_value;  // the step counts are fixed by the values only
+  in_value.structural_mass_kg.resize(ne);
+  for (std::size_t e = 0; e < ne; ++e) in_value.structural_mass_kg[e] = value_of(in.structural_mass_kg[e]);
+  for (const T& d : in.duration_s) in_value.duration_s.push_back(value_of(d));
+  const std::vector<int> steps = resolve_step_counts(m, in_value);
+
+  // Initial state: on the pad, turning with the Earth (ECI = ECEF at t = 0).
+  const earth::Geodetic<double> site{m.launch_site.latitude_rad, m.launch_site.longitude_rad,
+                                     m.launch_site.altitude_m};
+  const Vec3d r0 = earth::ecef_from_geodetic(site, m.earth);
+  const Vec3d v0(-m.earth.rotation_rad_s * r0.y(), m.earth.rotation_rad_s * r0.x(), 0.0);
+  State<T> y;
+  for (int i = 0; i < 3; ++i) {
+    y(i) = T(r0(i));
+    y(3 + i) = T(v0(i));
+  }
+  for (int i = 6; i < 10; ++i) y(i) = T(0.0);
+
+  std::vector<bool> attached(ne, true);
+  std::vector<T> consumed(ne, T(0.0));
+  bool fairing_attached = m.vehicle.fairing.has_value();
+  T mass = in.payload_mass_kg + (fairing_attached ? T(m.vehicle.fairing->mass_kg) : T(0.0));
+  for (std::size_t e = 0; e < ne; ++e)
+    mass += double(elements[e].count) *
+            (in.structural_mass_kg[e] + elements[e].propellant_mass_kg(in.structural_mass_kg[e]));
+  res.liftoff_mass_kg = mass;
+  T time = T(0.0);
+  res.initial = record(time, y, mass);
+
+  Attitude<T> last_attitude{T(kPi / 2), T(0.0)};
+  bool last_yaw_defined = false;
+  const double ground_altitude_m = m.launch_site.altitude_m - 50.0;
+
+  for (std::size_t p = 0; p < m.phases.size(); ++p) {
+    const Phase& ph = m.phases[p];
+    PhaseRecord<T> pr;
+    pr.name = ph.name;
+    pr.stage_of_record = stage_of_record(m, ph, attached);
+    const int aero = aero_element(m, attached);
+
+    T duration = in.duration_s[p];
+    if (ph.duration_kind == DurationKind::burnout) {
+      const auto& el = elements[ph.burnout_element];
+      duration = (el.propellant_mass_kg(in.structural_mass_kg[ph.burnout_element]) -
+                  consumed[ph.burnout_element]) / el.engine.mass_flow_kg_s;
+    }
+    if (!(value_of(duration) > 0.0) || !std::isfinite(value_of(duration))) {
+      res.status = FlightStatus::invalid;
+      res.message = fmt::format("phase '{}' has a non-positive duration ({:.3f} s): the propellant "
+                                "of its stage is used up before it starts", ph.name, value_of(duration));
+      return res;
+    }
+
+    PhaseContext<T> c;
+    c.earth = &m.earth;
+    c.atmosphere = &atm;
+    for (int e : ph.burning) {
+      const auto& el = elements[e];
+      c.vacuum_thrust_N += el.count * el.engine.vacuum_thrust_N();
+      c.mass_flow_kg_s += el.count * el.engine.mass_flow_kg_s;
+      c.exit_area_m2 += el.count * el.engine.nozzle_exit_area_m2;
+    }
+    static const vehicle::DragTable no_drag = vehicle::DragTable::constant(0.0);
+    c.drag = aero >= 0 ? &elements[aero].drag : &no_drag;
+    c.reference_area_m2 = aero >= 0 ? elements[aero].reference_area_m2 : 0.0;
+    c.start_time_s = time;
+    c.duration_s = duration;
+    c.start_mass_kg = mass;
+    c.steering.kind = ph.steering.kind;
+    if (ph.steering.kind == SteeringKind::pitch_yaw) {
+      const auto& pitch = in.pitch_rad[p];
+      const auto& yaw = in.yaw_rad[p];
+      // Start node = the attitude the previous phase ended with (continuity).
+      c.steering.pitch_rad.push_back(last_attitude.pitch_rad);
+      T yaw0 = last_yaw_defined ? last_attitude.yaw_rad : yaw.front();
+      if (last_yaw_defined) {  // unwrap towards this phase's first node
+        while (value_of(yaw0) - value_of(yaw.front()) > kPi) yaw0 -= 2 * kPi;
+        while (value_of(yaw0) - value_of(yaw.front()) < -kPi) yaw0 += 2 * kPi;
+      }
+      c.steering.yaw_rad.push_back(yaw0);
+      c.steering.pitch_rad.insert(c.steering.pitch_rad.end(), pitch.begin(), pitch.end());
+      c.steering.yaw_rad.insert(c.steering.yaw_rad.end(), yaw.begin(), yaw.end());
+    } else if (ph.steering.kind == SteeringKind::hold) {
+      const Vec3<T> r = y.template segment<3>(0);
+      c.steering.hold_direction_eci = direction_from_attitude(
+          earth::geocentric_enu_basis(r), last_attitude.pitch_rad, last_attitude.yaw_rad);
+    }
+
+    pr.start = record(time, y, mass);
+    pr.duration_s = duration;
+    bool hit_ground = false;
+    auto* samples = o.record_samples ? &res.samples : nullptr;
+    if constexpr (std::is_same_v<T, double>) {
+      if (o.adaptive)
+        adaptive_phase(c, y, static_cast<int>(p), o, samples, &hit_ground, ground_altitude_m);
+      else
+        rk4_phase(c, y, steps[p], static_cast<int>(p), samples, &hit_ground, ground_altitude_m);
+    } else {
+      rk4_phase(c, y, steps[p], static_cast<int>(p), samples, &hit_ground, ground_altitude_m);
+    }
+    if (hit_ground) {
+      res.status = FlightStatus::ground_impact;
+      res.message = fmt::format("the vehicle hit the ground during phase '{}'", ph.name);
+      res.final = res.samples.empty() ? pr.start
+                                      : record(res.samples.back().time_s, y, res.samples.back().mass_kg);
+      return res;
+    }
+
+    time = time + duration;
+    const T end_mass = mass_at(c, duration);
+    for (int e : ph.burning) consumed[e] += elements[e].engine.mass_flow_kg_s * duration;  // per unit
+    if (c.mass_flow_kg_s > 0.0) {
+      using std::log;
+      pr.ideal_delta_v_m_s = (c.vacuum_thrust_N / c.mass_flow_kg_s) * log(mass / end_mass);
+    }
+    mass = end_mass;
+    pr.end = record(time, y, mass);
+
+    // The attitude at the end of the phase, for the next phase's start node and for output.
+    {
+      State<T> dy;
+      StepSample<T> s;
+      phase_dynamics(c, duration, y, dy, &s);
+      s.phase = static_cast<int>(p);
+      if (samples) samples->push_back(s);
+      if (value_of(s.altitude_m) < ground_altitude_m) {
+        res.status = FlightStatus::ground_impact;
+        res.message = fmt::format("the vehicle hit the ground during phase '{}'", ph.name);
+        res.final = pr.end;
+        return res;
+      }
+      if (ph.steering.kind == SteeringKind::pitch_yaw) {
+        last_attitude = {c.steering.pitch_rad.back(), c.steering.yaw_rad.back()};
+        last_yaw_defined = true;
+      } else if (ph.steering.kind == SteeringKind::vertical) {
+        last_attitude.pitch_rad = T(kPi / 2);  // the yaw of a vertical attitude is undefined
+      } else {
+        last_attitude = {s.pitch_rad, s.yaw_rad};
+        last_yaw_defined = true;
+      }
+      pr.pitch_end_rad = last_attitude.pitch_rad;
+      pr.yaw_end_rad = last_attitude.yaw_rad;
+      pr.yaw_defined = last_yaw_defined;
+    }
+
+    // Events at the end of the phase: separations and fairing jettison.
+    for (const Event& ev : ph.events) {
+      EventRecord<T> er;
+      er.phase = static_cast<int>(p);
+      er.state = pr.end;
+      if (ev.kind == EventKind::jettison_fairing) {
+        er.object = m.vehicle.fairing->name;
+        er.is_fairing = true;
+        er.dropped_mass_kg = T(m.vehicle.fairing->mass_kg);
+        fairing_attached = false;
+      } else {
+        const auto& el = elements[ev.element];
+        er.object = el.name;
+        er.element = ev.element;
+        er.dropped_mass_kg = double(el.count) * (in.structural_mass_kg[ev.element] +
+                              el.propellant_mass_kg(in.structural_mass_kg[ev.element]) - consumed[ev.element]);
+        attached[ev.element] = false;
+      }
+      mass = mass - er.dropped_mass_kg;
+      res.events.push_back(er);
+    }
+    res.phases.push_back(pr);
+  }
+  res.final = record(time, y, mass);
+  return res;
+}
+
+template FlightResult<double> simulate(const Mission&, const FlightInputs<double>&, const SimulationOptions&);
+template FlightResult<AD> simulate(const Mission&, const FlightInputs<AD>&, const SimulationOptions&);
+
+}  // namespace liftoff::flight

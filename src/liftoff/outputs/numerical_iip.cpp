@@ -1,0 +1,144 @@
+#include "liftoff/outputs/numerical_iip.hpp"
+
+#include <array>
+#include <cmath>
+
+#include <boost/numeric/odeint.hpp>
+
+#include "liftoff/earth/constants.hpp"
+#include "liftoff/earth/frames.hpp"
+#include "liftoff/earth/gravity.hpp"
+
+namespace liftoff::outputs {
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+using State = std::array<double, 6>;  // r_eci [m], v_eci [m/s]
+using Stepper = odeint::runge_kutta_dopri5<State>;
+
+Vec3d position(const State& x) { return Vec3d(x[0], x[1], x[2]); }
+Vec3d velocity(const State& x) { return Vec3d(x[3], x[4], x[5]); }
+
+double angle_between(const Vec3d& a, const Vec3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+}  // namespace
+
+std::optional<ImpactPoint<double>> numerical_iip(const Vec3d& r_eci, const Vec3d& v_eci,
+                                                 double time_s, const earth::EarthModel& earth,
+                                                 const NumericalIipOptions& options) {
+  const double h_impact = options.impact_altitude_m;
+  // Geodetic altitude does not depend on longitude, so ECI coordinates can be used directly.
+  auto altitude = [&](const State& x) {
+    return earth::geodetic_from_ecef(position(x), earth).altitude_m - h_impact;
+  };
+
+  State x0 = {r_eci.x(), r_eci.y(), r_eci.z(), v_eci.x(), v_eci.y(), v_eci.z()};
+  if (!(altitude(x0) > 0.0)) return std::nullopt;
+
+  double max_time = options.max_time_s;
+  if (!(max_time > 0.0)) {
+    const double energy = 0.5 * v_eci.squaredNorm() - earth.gm_m3_s2 / r_eci.norm();
+    if (energy < 0.0) {
+      const double a = -earth.gm_m3_s2 / (2.0 * energy);
+      max_time = 2.0 * 2.0 * constants::pi * std::sqrt(a * a * a / earth.gm_m3_s2);
+    } else {
+      max_time = 86400.0;
+    }
+  }
+
+  // tau: time since the given state; t = time_s + tau is the time since lift-off.
+  auto rhs = [&](const State& x, State& dxdt, double tau) {
+    const Vec3d r = position(x);
+    Vec3d a = earth::gravity_acceleration(r, earth);
+    if (options.extra_acceleration) a += options.extra_acceleration(r, velocity(x), time_s + tau);
+    dxdt = {x[3], x[4], x[5], a.x(), a.y(), a.z()};
+  };
+
+  const double abs_tol = options.absolute_tolerance, rel_tol = options.relative_tolerance;
+  auto dense = odeint::make_dense_output(abs_tol, rel_tol, options.max_step_s, Stepper());
+  dense.initialize(x0, 0.0, 1.0);
+
+  double central_angle = 0.0;
+  State x_old = x0;
+  double g_old = altitude(x0);
+  for (;;) {
+    if (dense.current_time() >= max_time) return std::nullopt;
+    dense.do_step(rhs);
+    const State& x_new = dense.current_state();
+    for (double c : x_new)
+      if (!std::isfinite(c)) return std::nullopt;
+    const double g_new = altitude(x_new);
+    if (g_new <= 0.0) break;
+    central_angle += angle_between(position(x_old), position(x_new));
+    x_old = x_new;
+    g_old = g_new;
+  }
+
+  // The crossing lies in [t_a, t_b] (g_a > 0 >= g_b): Illinois regula falsi on the dense output.
+  double t_a = dense.previous_time(), t_b = dense.current_time();
+  double g_a = g_old, g_b = altitude(dense.current_state());
+  State x_tmp;
+  int side = 0;
+  for (int it = 0; it < 100 && t_b - t_a > 1e-9; ++it) {
+    double t_c = (t_a * g_b - t_b * g_a) / (g_b - g_a);
+    if (!(t_c > t_a && t_c < t_b)) t_c = 0.5 * (t_a + t_b);
+    dense.calc_state(t_c, x_tmp);
+    const double g_c = altitude(x_tmp);
+    if (g_c == 0.0) {
+      t_a = t_b = t_c;
+      break;
+    }
+    if (g_c > 0.0) {
+      t_a = t_c;
+      g_a = g_c;
+      if (side == 1) g_b *= 0.5;
+      side = 1;
+    } else {
+      t_b = t_c;
+      g_b = g_c;
+      if (side == -1) g_a *= 0.5;
+      side = -1;
+    }
+    if (std::abs(g_c) < 1e-6) break;  // [m]
+  }
+  const double t_hit = std::abs(g_a) < std::abs(g_b) ? t_a : t_b;
+
+  // Re-integrate the last partial step without interpolation, then remove the remaining
+  // (sub-millimetre) altitude error along the velocity.
+  State x_hit = x_old;
+  const double t_start = dense.previous_time();
+  if (t_hit > t_start) {
+    odeint::integrate_adaptive(odeint::make_controlled(abs_tol, rel_tol, Stepper()), rhs, x_hit,
+                               t_start, t_hit, (t_hit - t_start) / 4.0);
+  }
+  Vec3d r_hit = position(x_hit);
+  const Vec3d v_hit = velocity(x_hit);
+  double tau_hit = t_hit;
+  {
+    const double dt_probe = 1e-3;
+    State probe = x_hit;
+    for (int i = 0; i < 3; ++i) probe[i] += v_hit[i] * dt_probe;
+    const double rate = (altitude(probe) - altitude(x_hit)) / dt_probe;
+    if (rate < 0.0) {
+      const double dt = -altitude(x_hit) / rate;
+      r_hit += v_hit * dt;
+      tau_hit += dt;
+    }
+  }
+  central_angle += angle_between(position(x_old), r_hit);
+
+  const double t_abs = time_s + tau_hit;
+  const Vec3d r_ecef = earth::ecef_from_eci(r_hit, t_abs, earth);
+  const auto geo = earth::geodetic_from_ecef(r_ecef, earth);
+  ImpactPoint<double> p;
+  p.latitude_rad = geo.latitude_rad;
+  p.longitude_rad = detail::wrap_pi(geo.longitude_rad);
+  p.time_to_impact_s = tau_hit;
+  p.central_angle_rad = central_angle;
+  p.u_impact_eci = r_hit / r_hit.norm();
+  return p;
+}
+
+}  // namespace liftoff::outputs

@@ -1,0 +1,53 @@
+#pragma once
+// The vehicle: serial stages and strap-on boosters (propulsive elements), payload and fairing.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "liftoff/vehicle/drag_table.hpp"
+#include "liftoff/vehicle/engine.hpp"
+
+namespace liftoff::vehicle {
+
+enum class ElementKind { stage, booster };
+
+// A stage, or a group of identical strap-on boosters that burn and drop together.
+struct Element {
+  std::string name;
+  ElementKind kind = ElementKind::stage;
+  int count = 1;                    // identical units (boosters); masses and flows are per unit
+  Engine engine;                    // per unit
+  double structural_mass_kg = 0.0;  // m_s per unit [kg]
+  double structural_fraction = 0.1; // eps = m_s / (m_s + m_p) (eq. 1) [-]
+  double reference_area_m2 = 0.0;   // S_ref for drag while this is the lowest stage [m^2]
+  DragTable drag = DragTable::constant(0.0);
+
+  // Eq. 23: the propellant follows from the structural mass and fraction.
+  template <class T>
+  T propellant_mass_kg(const T& structural_mass) const {
+    return structural_mass * ((1.0 - structural_fraction) / structural_fraction);
+  }
+  double total_mass_flow_kg_s() const { return count * engine.mass_flow_kg_s; }
+  double burn_time_s(double structural_mass) const {
+    return propellant_mass_kg(structural_mass) / engine.mass_flow_kg_s;
+  }
+};
+
+struct Fairing {
+  std::string name = "fairing";
+  double mass_kg = 0.0;  // [kg]
+};
+
+struct Vehicle {
+  std::vector<Element> elements;    // stages first (bottom to top), then boosters
+  double payload_mass_kg = 0.0;     // [kg]
+  std::optional<Fairing> fairing;
+
+  int find(const std::string& name) const {
+    for (std::size_t i = 0; i < elements.size(); ++i)
+      if (elements[i].name == name) return static_cast<int>(i);
+    return -1;
+  }
+};
+
+}  // namespace liftoff::vehicle
