@@ -12,5 +12,7 @@ using Action = std::function<int()>;
 void add_simulate(CLI::App& app, Action& action);
 void add_calculators(CLI::App& app, Action& action);
 void add_optimize(CLI::App& app, Action& action);
+void add_staging(CLI::App& app, Action& action);   // stage, compare (cmd_compare.cpp)
+void add_plots(CLI::App& app, Action& action);     // plot, kml (cmd_plot.cpp)
 
 }  // namespace liftoff::app

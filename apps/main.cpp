@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   liftoff::app::Action action;
   liftoff::app::add_simulate(app, action);
   liftoff::app::add_optimize(app, action);
+  liftoff::app::add_staging(app, action);
+  liftoff::app::add_plots(app, action);
   liftoff::app::add_calculators(app, action);
   try {
     app.parse(argc, argv);

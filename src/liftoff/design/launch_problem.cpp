@@ -141,13 +141,19 @@ LaunchProblem::LaunchProblem(const Mission& m) : mission_(m) {
 template <class T>
 flight::FlightInputs<T> LaunchProblem::inputs_of(const Eigen::VectorXd& x) const {
   const auto nominal = flight::nominal_inputs(mission_);
-  flight::FlightInputs<T> in;
-  for (double v : nominal.structural_mass_kg) in.structural_mass_kg.push_back(T(v));
-  in.payload_mass_kg = T(nominal.payload_mass_kg);
-  for (double v : nominal.duration_s) in.duration_s.push_back(T(v));
-  for (const auto& ph : nominal.pitch_rad) in.pitch_rad.emplace_back(ph.begin(), ph.end());
-  for (const auto& ph : nominal.yaw_rad) in.yaw_rad.emplace_back(ph.begin(), ph.end());
   const int n = static_cast<int>(vars_.size());
+  const int nd = std::is_same_v<T, double> ? 0 : n;
+  auto lift = [nd](const std::vector<double>& v) {
+    std::vector<T> out;
+    for (double x : v) out.push_back(constant<T>(x, nd));
+    return out;
+  };
+  flight::FlightInputs<T> in;
+  in.structural_mass_kg = lift(nominal.structural_mass_kg);
+  in.payload_mass_kg = constant<T>(nominal.payload_mass_kg, nd);
+  in.duration_s = lift(nominal.duration_s);
+  for (const auto& ph : nominal.pitch_rad) in.pitch_rad.push_back(lift(ph));
+  for (const auto& ph : nominal.yaw_rad) in.yaw_rad.push_back(lift(ph));
   for (int i = 0; i < n; ++i) {
     const Variable& v = vars_[i];
     const T value = seeded<T>(x(i), n, i) * v.scale;

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <unsupported/Eigen/AutoDiff>
 #include <cmath>
+#include <type_traits>
 
 namespace liftoff {
 
@@ -22,9 +23,16 @@ using AD = Eigen::AutoDiffScalar<DerivativeVector>;
 inline double value_of(double x) { return x; }
 inline double value_of(const AD& x) { return x.value(); }
 
-// Scalar conversion of a double constant (works for double and AD).
+// A constant carrying an explicit zero derivative vector of size n. Eigen's AutoDiffScalar
+// silently drops derivatives in `a += b` when a has none and b has some, so every AD
+// quantity that is accumulated must start with the full derivative size.
 template <class T>
-inline T constant(double x) { return T(x); }
+inline T constant(double x, int n) {
+  if constexpr (std::is_same_v<T, double>) return x;
+  else return T(x, DerivativeVector::Zero(n));
+}
+inline int derivative_count(double) { return 0; }
+inline int derivative_count(const AD& x) { return static_cast<int>(x.derivatives().size()); }
 
 }  // namespace liftoff
 

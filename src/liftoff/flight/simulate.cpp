@@ -137,8 +137,31 @@ std::vector<int> resolve_step_counts(const Mission& m, const FlightInputs<double
   return counts;
 }
 
+// Gives every AD input the same derivative size (see constant() in scalar.hpp).
 template <class T>
-FlightResult<T> simulate(const Mission& m, const FlightInputs<T>& in, const SimulationOptions& o) {
+FlightInputs<T> coherent(const FlightInputs<T>& raw, int& nd) {
+  nd = derivative_count(raw.payload_mass_kg);
+  auto scan = [&](const std::vector<T>& v) { for (const T& x : v) nd = std::max(nd, derivative_count(x)); };
+  scan(raw.structural_mass_kg);
+  scan(raw.duration_s);
+  for (const auto& p : raw.pitch_rad) scan(p);
+  for (const auto& p : raw.yaw_rad) scan(p);
+  FlightInputs<T> in = raw;
+  if constexpr (!std::is_same_v<T, double>) {
+    auto fix = [&](T& x) { if (derivative_count(x) != nd) x = constant<T>(0.0, nd) + x; };
+    fix(in.payload_mass_kg);
+    for (T& x : in.structural_mass_kg) fix(x);
+    for (T& x : in.duration_s) fix(x);
+    for (auto& p : in.pitch_rad) for (T& x : p) fix(x);
+    for (auto& p : in.yaw_rad) for (T& x : p) fix(x);
+  }
+  return in;
+}
+
+template <class T>
+FlightResult<T> simulate(const Mission& m, const FlightInputs<T>& raw_inputs, const SimulationOptions& o) {
+  int nd = 0;
+  const FlightInputs<T> in = coherent(raw_inputs, nd);
   FlightResult<T> res;
   const auto& elements = m.vehicle.elements;
   const std::size_t ne = elements.size();
@@ -155,22 +178,23 @@ FlightResult<T> simulate(const Mission& m, const FlightInputs<T>& in, const Simu
                                      m.launch_site.altitude_m};
   const Vec3d r0 = earth::ecef_from_geodetic(site, m.earth);
   const Vec3d v0(-m.earth.rotation_rad_s * r0.y(), m.earth.rotation_rad_s * r0.x(), 0.0);
+  // Every accumulated quantity starts with the full derivative size (see scalar.hpp).
   State<T> y;
   for (int i = 0; i < 3; ++i) {
-    y(i) = T(r0(i));
-    y(3 + i) = T(v0(i));
+    y(i) = constant<T>(r0(i), nd);
+    y(3 + i) = constant<T>(v0(i), nd);
   }
-  for (int i = 6; i < 10; ++i) y(i) = T(0.0);
+  for (int i = 6; i < 10; ++i) y(i) = constant<T>(0.0, nd);
 
   std::vector<bool> attached(ne, true);
-  std::vector<T> consumed(ne, T(0.0));
+  std::vector<T> consumed(ne, constant<T>(0.0, nd));
   bool fairing_attached = m.vehicle.fairing.has_value();
-  T mass = in.payload_mass_kg + (fairing_attached ? T(m.vehicle.fairing->mass_kg) : T(0.0));
+  T mass = constant<T>(fairing_attached ? m.vehicle.fairing->mass_kg : 0.0, nd) + in.payload_mass_kg;
   for (std::size_t e = 0; e < ne; ++e)
     mass += double(elements[e].count) *
             (in.structural_mass_kg[e] + elements[e].propellant_mass_kg(in.structural_mass_kg[e]));
   res.liftoff_mass_kg = mass;
-  T time = T(0.0);
+  T time = constant<T>(0.0, nd);
   res.initial = record(time, y, mass);
 
   Attitude<T> last_attitude{T(kPi / 2), T(0.0)};
