@@ -1,4 +1,6 @@
 # KSLV-II (Nuri) as in the paper's Table 2, flown with a plausible sequence.
+# The steering is the max-payload optimum of this fixed vehicle for the 300 km, 80 deg orbit
+# (liftoff optimize with objective max_payload: 3089 kg), rounded to 0.01 deg.
 # Sources: Ko et al., Table 2; ../shared/reference/README.md sections 1, 4, 5, 9.
 name: KSLV-II reference flight (Table 2 vehicle)
 
@@ -47,7 +49,7 @@ flight:
   - phase: pitch-over
     burn: [stage1]
     duration_s: 15
-    steering: {pitch_deg: [62], yaw_deg: [170.7]}
+    steering: {pitch_deg: [85.69], yaw_deg: [164.01]}
   - phase: gravity turn
     burn: [stage1]
     until: burnout
@@ -56,14 +58,14 @@ flight:
   - phase: stage-2 burn, fairing on
     burn: [stage2]
     duration_s: 60
-    steering: {pitch_deg: [24, 20], yaw_deg: [168, 168]}
+    steering: {pitch_deg: [35.17, 31.15], yaw_deg: [169.06, 169.39]}
     events: [jettison fairing]
   - phase: stage-2 burn
     burn: [stage2]
     until: burnout
-    steering: {pitch_deg: [16, 12], yaw_deg: [168, 168]}
+    steering: {pitch_deg: [29.34, 27.29], yaw_deg: [169.92, 170.47]}
     events: [separate stage2]
   - phase: stage-3 burn
     burn: [stage3]
     until: burnout
-    steering: {pitch_deg: [6, 0, -4], yaw_deg: [168, 168, 168]}
+    steering: {pitch_deg: [21.05, 14.54, 8.39], yaw_deg: [172.28, 173.66, 174.56]}

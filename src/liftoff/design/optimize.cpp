@@ -30,7 +30,7 @@ double tolerance_of(const Constraint& c, const OrbitTarget& o) {
     case ConstraintKind::circular_speed: return o.speed_tolerance_m_s;
     case ConstraintKind::eccentricity: return 1e-4;
     case ConstraintKind::iip_latitude:
-    case ConstraintKind::iip_longitude: return 1e-4 * kDeg;
+    case ConstraintKind::iip_longitude: return 0.01 * kDeg;  // about 1 km on the ground
     default: return 1e-3 * std::max(std::abs(c.upper), std::abs(c.lower)) * (std::isfinite(c.upper) || std::isfinite(c.lower));
   }
 }

@@ -121,7 +121,12 @@ SolveResult solve_ipopt(NlpProblem& problem, const SolverOptions& options) {
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
   app->Options()->SetNumericValue("tol", options.tolerance);
   app->Options()->SetNumericValue("constr_viol_tol", options.constraint_tolerance);
-  app->Options()->SetNumericValue("acceptable_tol", 1e-5);
+  // The flight has kinks (drag table, atmosphere layers) that leave ~1e-5 of gradient
+  // noise in the dual infeasibility: accept a point that stays at that level while the
+  // constraints hold to constr_viol_tol.
+  app->Options()->SetNumericValue("acceptable_tol", 1e-4);
+  app->Options()->SetIntegerValue("acceptable_iter", 5);
+  app->Options()->SetNumericValue("acceptable_constr_viol_tol", options.constraint_tolerance);
   app->Options()->SetIntegerValue("max_iter", options.max_iterations);
   app->Options()->SetStringValue("mu_strategy", "adaptive");
   app->Options()->SetStringValue("nlp_scaling_method", "none");  // the problem scales itself

@@ -1,0 +1,89 @@
+// Regression of the paper's Cases I-III (Tables 3-5): the solves converge, every constraint
+// holds within the acceptance tolerances, lift-off masses are within a few percent of the paper's.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "liftoff/design/optimize.hpp"
+#include "liftoff/io/mission_file.hpp"
+
+using namespace liftoff;
+
+namespace {
+std::string case_path(const char* name) { return std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + name; }
+
+design::OptimizationOutcome solve_case(const char* file) {
+  const Mission m = io::load_mission(case_path(file));
+  design::LaunchProblem p(m);
+  design::SolverOptions so;
+  so.verbose = false;
+  return design::optimize(p, "ipopt", so);
+}
+}  // namespace
+
+struct PaperCase {
+  const char* file;
+  double liftoff_mass_kg;  // paper, simultaneous column
+  double tolerance;        // relative; see docs/validation.md for Case II
+};
+
+class Cases : public ::testing::TestWithParam<PaperCase> {};
+
+TEST_P(Cases, ConvergeWithinTolerancesOfThePaper) {
+  const auto c = GetParam();
+  const auto o = solve_case(c.file);
+  ASSERT_EQ(o.status, "optimal") << c.file;
+  for (const auto& r : o.constraints) {
+    EXPECT_TRUE(r.satisfied) << c.file << ": " << r.name << " = " << r.value;
+    EXPECT_TRUE(r.reflown_satisfied) << c.file << ": re-flown " << r.name << " = " << r.reflown_value;
+  }
+  EXPECT_NEAR(o.flight.liftoff_mass_kg / c.liftoff_mass_kg, 1.0, c.tolerance) << c.file;
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, Cases,
+                         ::testing::Values(PaperCase{"kslv2-case1.yaml", 154185.0, 0.02},
+                                           PaperCase{"kslv2-case2.yaml", 166224.0, 0.07},
+                                           PaperCase{"kslv2-case3.yaml", 155388.0, 0.02}));
+
+TEST(Cases, Case2DynamicPressureLimitIsActive) {
+  const auto o = solve_case("kslv2-case2.yaml");
+  ASSERT_EQ(o.status, "optimal");
+  double qmax = 0;
+  for (const auto& s : o.flight.samples) qmax = std::max(qmax, s.dynamic_pressure_Pa);
+  EXPECT_NEAR(qmax, 40e3, 40.0);                       // active at the nodes
+  EXPECT_LT(o.reflown_max_dynamic_pressure_Pa, 40e3 * 1.005);  // true maximum between nodes
+}
+
+TEST(Cases, Case3ImpactLongitudeIsActive) {
+  const auto o = solve_case("kslv2-case3.yaml");
+  ASSERT_EQ(o.status, "optimal");
+  for (const auto& r : o.constraints)
+    if (r.name.find("IIP longitude of stage1") != std::string::npos) EXPECT_NEAR(r.value / constants::deg, 128.3, 1e-4);
+}
+
+TEST(Cases, PerturbedStartsReachTheSameOptimum) {
+  const Mission m = io::load_mission(case_path("kslv2-case1.yaml"));
+  design::SolverOptions so;
+  so.verbose = false;
+  design::LaunchProblem base(m);
+  const auto ref = design::solve_ipopt(base, so);
+  ASSERT_EQ(ref.status, design::SolveStatus::optimal);
+  const double m_ref = base.inputs_at(ref.x).structural_mass_kg[0];
+  (void)m_ref;
+  const double lo_ref = ref.objective;
+  for (unsigned seed : {1u, 2u, 3u}) {
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> mass(-0.1, 0.1), angle(-3.0, 3.0);
+    design::LaunchProblem p(m);
+    Eigen::VectorXd x = p.initial_point();
+    for (int i = 0; i < p.num_variables(); ++i) {
+      const auto kind = p.variables()[i].kind;
+      if (kind == design::VariableKind::structural_mass) x(i) *= 1.0 + mass(gen);
+      else if (kind == design::VariableKind::pitch || kind == design::VariableKind::yaw) x(i) += angle(gen) * constants::deg;
+    }
+    p.set_initial_point(x);
+    const auto r = design::solve_ipopt(p, so);
+    ASSERT_EQ(r.status, design::SolveStatus::optimal) << "seed " << seed;
+    EXPECT_NEAR(r.objective / lo_ref, 1.0, 1e-3) << "seed " << seed;
+  }
+}

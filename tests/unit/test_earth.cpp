@@ -1,0 +1,65 @@
+// Frames and gravity against independent values.
+#include <gtest/gtest.h>
+
+#include "liftoff/earth/frames.hpp"
+#include "liftoff/earth/gravity.hpp"
+
+using namespace liftoff;
+constexpr double kDeg = constants::deg;
+
+TEST(Frames, GeodeticKnownPoints) {
+  const earth::EarthModel e;
+  // On the equator at the prime meridian: x = a.
+  auto r = earth::ecef_from_geodetic(earth::Geodetic<double>{0.0, 0.0, 0.0}, e);
+  EXPECT_NEAR(r.x(), 6378137.0, 1e-6);
+  // At the pole: z = b = a (1 - f) = 6356752.314245 m (WGS84 semi-minor axis).
+  r = earth::ecef_from_geodetic(earth::Geodetic<double>{90.0 * kDeg, 0.0, 0.0}, e);
+  EXPECT_NEAR(r.z(), 6356752.314245, 1e-5);
+  // 45 deg N, 45 deg E, h = 0: N = a / sqrt(1 - e2/2); x = y = N cos45 cos45 (textbook form).
+  const double e2 = e.eccentricity_squared();
+  const double n = 6378137.0 / std::sqrt(1.0 - e2 * 0.5);
+  r = earth::ecef_from_geodetic(earth::Geodetic<double>{45.0 * kDeg, 45.0 * kDeg, 0.0}, e);
+  EXPECT_NEAR(r.x(), n * 0.5, 1e-6);
+  EXPECT_NEAR(r.z(), n * (1 - e2) * std::sqrt(0.5), 1e-6);
+}
+
+TEST(Frames, GeodeticRoundTrip) {
+  const earth::EarthModel e;
+  for (double lat : {-89.9, -60.0, -34.4, 0.0, 12.3, 34.4, 80.0, 89.99})
+    for (double h : {-100.0, 0.0, 140.0, 59e3, 300e3, 36000e3}) {
+      const earth::Geodetic<double> g{lat * kDeg, 127.5 * kDeg, h};
+      const auto back = earth::geodetic_from_ecef(earth::ecef_from_geodetic(g, e), e);
+      EXPECT_NEAR(back.latitude_rad, g.latitude_rad, 1e-11) << lat << " " << h;
+      EXPECT_NEAR(back.longitude_rad, g.longitude_rad, 1e-12);
+      EXPECT_NEAR(back.altitude_m, h, 1e-4);
+    }
+}
+
+TEST(Frames, EciEcefRotation) {
+  const earth::EarthModel e;
+  const Vec3d r(7e6, 0.0, 1e6);
+  // After a quarter turn the inertial x axis lies along -y of the Earth-fixed frame.
+  const double t = (constants::pi / 2) / e.rotation_rad_s;
+  const Vec3d f = earth::ecef_from_eci(r, t, e);
+  EXPECT_NEAR(f.x(), 0.0, 1e-6);
+  EXPECT_NEAR(f.y(), -7e6, 1e-6);
+  EXPECT_NEAR((earth::eci_from_ecef(f, t, e) - r).norm(), 0.0, 1e-6);
+  // A point at rest on the Earth moves at omega x r in ECI.
+  const Vec3d v_rel = earth::relative_velocity_eci(r, Vec3d(0.0, e.rotation_rad_s * 7e6, 0.0), e);
+  EXPECT_NEAR(v_rel.norm(), 0.0, 1e-9);
+}
+
+TEST(Gravity, J2AgainstHandDerivedValue) {
+  const earth::EarthModel e;
+  // Over the equator at r = 7000 km: g = -GM/r^2 (1 + 1.5 J2 (a/r)^2), radial.
+  const double r = 7000e3;
+  const Vec3d g = earth::gravity_acceleration(Vec3d(r, 0.0, 0.0), e);
+  const double expected = -e.gm_m3_s2 / (r * r) * (1.0 + 1.5 * e.j2 * std::pow(e.equatorial_radius_m / r, 2));
+  EXPECT_NEAR(g.x(), expected, 1e-12);
+  EXPECT_NEAR(g.y(), 0.0, 1e-15);
+  // Over the pole: g = -GM/r^2 (1 - 3 J2 (a/r)^2).
+  const Vec3d gp = earth::gravity_acceleration(Vec3d(0.0, 0.0, r), e);
+  EXPECT_NEAR(gp.z(), -e.gm_m3_s2 / (r * r) * (1.0 - 3.0 * e.j2 * std::pow(e.equatorial_radius_m / r, 2)), 1e-12);
+  // Numerical value at the equator surface: 9.814 m/s^2 gravitation (without rotation).
+  EXPECT_NEAR(earth::gravity_acceleration(Vec3d(e.equatorial_radius_m, 0, 0), e).norm(), 9.8143, 1e-3);
+}

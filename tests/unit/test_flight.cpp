@@ -1,0 +1,70 @@
+// The flight simulation against independent references: the adaptive integrator, the
+// burn times m_p / mdot, the rocket equation, and ground contact.
+#include <gtest/gtest.h>
+
+#include "liftoff/design/launch_problem.hpp"
+#include "liftoff/flight/simulate.hpp"
+#include "liftoff/io/mission_file.hpp"
+
+using namespace liftoff;
+
+namespace {
+std::string case_path(const char* name) { return std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + name; }
+}  // namespace
+
+TEST(Flight, BurnTimesAreMpOverMdot) {
+  const Mission m = io::load_mission(case_path("kslv2-reference.yaml"));
+  const auto in = flight::nominal_inputs(m);
+  const auto fr = flight::simulate(m, in);
+  ASSERT_TRUE(fr.ok()) << fr.message;
+  // Table 2: 128200/1017, 36600/240, 10800/21.5 s (reference README section 1).
+  const double t1 = fr.phases[0].duration_s + fr.phases[1].duration_s + fr.phases[2].duration_s;
+  const double t2 = fr.phases[3].duration_s + fr.phases[4].duration_s;
+  EXPECT_NEAR(t1, 128200.0 / 1017.0, 1e-9);
+  EXPECT_NEAR(t2, 36600.0 / 240.0, 1e-9);
+  EXPECT_NEAR(fr.phases[5].duration_s, 10800.0 / 21.5, 1e-9);
+  // Mass bookkeeping: lift-off = payload + fairing + stages; dropped masses at separation.
+  EXPECT_NEAR(fr.liftoff_mass_kg, 3000 + 900 + 143100 + 41900 + 12600, 1e-6);
+  EXPECT_NEAR(fr.final.mass_kg, 3000 + 1800, 1e-6);
+  // Ideal delta-v of stage 3 is the rocket equation v_ex ln(m_i / m_f).
+  EXPECT_NEAR(fr.phases[5].ideal_delta_v_m_s, 3188.0 * std::log((3000.0 + 12600.0) / (3000.0 + 1800.0)), 1e-6);
+}
+
+TEST(Flight, FixedStepMatchesAdaptiveReferenceAtInsertion) {
+  // The optimum of Case I, flown with the fixed RK4 steps and with Dormand-Prince at 1e-11.
+  const Mission m = io::load_mission(case_path("kslv2-case1.yaml"));
+  design::LaunchProblem p(m);
+  design::SolverOptions so;
+  so.verbose = false;
+  const auto r = design::solve_ipopt(p, so);
+  ASSERT_EQ(r.status, design::SolveStatus::optimal);
+  const auto in = p.inputs_at(r.x);
+  const auto fixed = flight::simulate(p.mission(), in);
+  flight::SimulationOptions ao;
+  ao.adaptive = true;
+  const auto ref = flight::simulate(p.mission(), in, ao);
+  ASSERT_TRUE(fixed.ok() && ref.ok());
+  EXPECT_LT((fixed.final.r_eci - ref.final.r_eci).norm(), 10.0);
+  EXPECT_LT((fixed.final.v_eci - ref.final.v_eci).norm(), 0.01);
+}
+
+TEST(Flight, HittingTheGroundEndsCleanly) {
+  // Pitch over to the horizon right after the vertical rise: the vehicle comes down.
+  Mission m = io::load_mission(case_path("kslv2-reference.yaml"));
+  m.phases[1].steering.pitch_rad = {0.0};
+  const auto fr = flight::simulate(m, flight::nominal_inputs(m));
+  EXPECT_EQ(fr.status, flight::FlightStatus::ground_impact);
+  EXPECT_NE(fr.message.find("hit the ground"), std::string::npos);
+  for (const auto& s : fr.samples) ASSERT_TRUE(std::isfinite(s.altitude_m) && std::isfinite(s.dynamic_pressure_Pa));
+}
+
+TEST(Flight, LossesAddUpToTheDeltaVBudget) {
+  // sum of ideal stage delta-v = (V_f - V_i) + losses, up to the drag direction and J2
+  // (paper Tables 3-5 identity): 31 m/s of 9828 on the reference flight.
+  const Mission m = io::load_mission(case_path("kslv2-reference.yaml"));
+  const auto fr = flight::simulate(m, flight::nominal_inputs(m));
+  double ideal = 0.0;
+  for (const auto& p : fr.phases) ideal += p.ideal_delta_v_m_s;
+  const double gain = fr.final.v_eci.norm() - fr.initial.v_eci.norm();
+  EXPECT_NEAR(ideal, gain + fr.final.losses.total_m_s(), 0.005 * ideal);
+}
