@@ -31,7 +31,12 @@ double tolerance_of(const Constraint& c, const OrbitTarget& o) {
     case ConstraintKind::eccentricity: return 1e-4;
     case ConstraintKind::iip_latitude:
     case ConstraintKind::iip_longitude: return 0.01 * kDeg;  // about 1 km on the ground
-    default: return 1e-3 * std::max(std::abs(c.upper), std::abs(c.lower)) * (std::isfinite(c.upper) || std::isfinite(c.lower));
+    default: {  // path limits and durations: 0.1 % of the finite bound
+      double b = 0.0;
+      if (std::isfinite(c.upper)) b = std::max(b, std::abs(c.upper));
+      if (std::isfinite(c.lower)) b = std::max(b, std::abs(c.lower));
+      return 1e-3 * b;
+    }
   }
 }
 

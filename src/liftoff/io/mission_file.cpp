@@ -25,13 +25,18 @@ earth::EarthModel parse_earth(const YamlReader& rd, const YAML::Node& n) {
     else if (model != "wgs84") rd.fail(n["model"], "earth.model", fmt::format("unknown model '{}' (use wgs84 or sphere)", model));
   }
   if (rd.has(n, "gm_m3_s2")) e.gm_m3_s2 = rd.positive(n, "earth", "gm_m3_s2");
+  if (e.gm_m3_s2 < 1e13 || e.gm_m3_s2 > 1e16) rd.fail(n["gm_m3_s2"], "earth.gm_m3_s2", "implausible (must lie in [1e13, 1e16]; the Earth's is 3.986e14)");
   if (rd.has(n, "equatorial_radius_m")) e.equatorial_radius_m = rd.positive(n, "earth", "equatorial_radius_m");
+  if (e.equatorial_radius_m < 1e6 || e.equatorial_radius_m > 1e8)
+    rd.fail(n["equatorial_radius_m"], "earth.equatorial_radius_m", "implausible (must lie in [1e6, 1e8] m)");
   if (rd.has(n, "flattening")) {
     e.flattening = rd.non_negative(n, "earth", "flattening");
     if (e.flattening >= 0.1) rd.fail(n["flattening"], "earth.flattening", "must be below 0.1 (the Earth's is 1/298.257)");
   }
   if (rd.has(n, "rotation_rad_s")) e.rotation_rad_s = rd.number(n, "earth", "rotation_rad_s");
+  if (std::abs(e.rotation_rad_s) > 1e-2) rd.fail(n["rotation_rad_s"], "earth.rotation_rad_s", "implausible (|rate| > 1e-2 rad/s)");
   if (rd.has(n, "j2")) e.j2 = rd.number(n, "earth", "j2");
+  if (std::abs(e.j2) > 0.1) rd.fail(n["j2"], "earth.j2", "implausible (|j2| > 0.1)");
   return e;
 }
 
@@ -43,8 +48,11 @@ atmosphere::AtmosphereSettings parse_atmosphere(const YamlReader& rd, const YAML
   if (s.model != "us76" && s.model != "exponential" && s.model != "none")
     rd.fail(n["model"], "atmosphere.model", fmt::format("unknown model '{}' (use us76, exponential or none)", s.model));
   if (rd.has(n, "density_sea_level_kg_m3")) s.density_sea_level_kg_m3 = rd.positive(n, "atmosphere", "density_sea_level_kg_m3");
+  if (s.density_sea_level_kg_m3 > 1e3) rd.fail(n["density_sea_level_kg_m3"], "atmosphere.density_sea_level_kg_m3", "implausible (> 1e3 kg/m^3)");
   if (rd.has(n, "scale_height_m")) s.scale_height_m = rd.positive(n, "atmosphere", "scale_height_m");
+  if (s.scale_height_m < 100.0 || s.scale_height_m > 1e6) rd.fail(n["scale_height_m"], "atmosphere.scale_height_m", "must lie in [100, 1e6] m");
   if (rd.has(n, "temperature_K")) s.temperature_K = rd.positive(n, "atmosphere", "temperature_K");
+  if (s.temperature_K > 1e4) rd.fail(n["temperature_K"], "atmosphere.temperature_K", "implausible (> 1e4 K)");
   return s;
 }
 
@@ -127,7 +135,10 @@ vehicle::Element parse_element(const YamlReader& rd, const YAML::Node& el, const
   e.engine.mass_flow_kg_s = rd.has(el, "mass_flow_kg_s")
                                 ? rd.positive(el, path, "mass_flow_kg_s")
                                 : rd.positive(el, path, "thrust_vacuum_kN") * 1e3 / e.engine.exhaust_velocity_m_s;
+  if (e.engine.mass_flow_kg_s > 1e6)
+    rd.fail(el, path + (rd.has(el, "mass_flow_kg_s") ? ".mass_flow_kg_s" : ".thrust_vacuum_kN"), "implausibly large (mass flow > 1e6 kg/s)");
   e.engine.nozzle_exit_area_m2 = rd.has(el, "nozzle_exit_area_m2") ? rd.non_negative(el, path, "nozzle_exit_area_m2") : 0.0;
+  if (e.engine.nozzle_exit_area_m2 > 1e3) rd.fail(el["nozzle_exit_area_m2"], path + ".nozzle_exit_area_m2", "implausibly large (> 1e3 m^2)");
   e.structural_mass_kg = rd.positive(el, path, "structural_mass_kg");
   if (e.structural_mass_kg > 1e8) rd.fail(el["structural_mass_kg"], path + ".structural_mass_kg", "implausibly large (> 1e8 kg)");
   if (rd.has(el, "propellant_mass_kg") == rd.has(el, "structural_fraction"))
@@ -142,6 +153,7 @@ vehicle::Element parse_element(const YamlReader& rd, const YAML::Node& el, const
       rd.fail(el["structural_fraction"], path + ".structural_fraction", fmt::format("must lie in (0, 1), got {}", e.structural_fraction));
   }
   e.reference_area_m2 = rd.has(el, "reference_area_m2") ? rd.non_negative(el, path, "reference_area_m2") : 0.0;
+  if (e.reference_area_m2 > 1e4) rd.fail(el["reference_area_m2"], path + ".reference_area_m2", "implausibly large (> 1e4 m^2)");
   e.drag = parse_drag(rd, el, path);
   return e;
 }
@@ -151,12 +163,14 @@ vehicle::Vehicle parse_vehicle(const YamlReader& rd, const YAML::Node& n) {
   rd.check_keys(n, "vehicle", {"payload_mass_kg", "fairing", "stages", "boosters"});
   vehicle::Vehicle v;
   v.payload_mass_kg = rd.positive(n, "vehicle", "payload_mass_kg");
+  if (v.payload_mass_kg > 1e8) rd.fail(n["payload_mass_kg"], "vehicle.payload_mass_kg", "implausibly large (> 1e8 kg)");
   if (rd.has(n, "fairing")) {
     const YAML::Node f = n["fairing"];
     rd.check_keys(f, "vehicle.fairing", {"name", "mass_kg"});
     vehicle::Fairing fr;
     if (rd.has(f, "name")) fr.name = rd.string(f, "vehicle.fairing", "name");
     fr.mass_kg = rd.positive(f, "vehicle.fairing", "mass_kg");
+    if (fr.mass_kg > 1e8) rd.fail(f["mass_kg"], "vehicle.fairing.mass_kg", "implausibly large (> 1e8 kg)");
     v.fairing = fr;
   }
   if (!rd.has(n, "stages")) rd.fail(n, "vehicle.stages", "missing (required)");
@@ -409,6 +423,7 @@ void parse_optimize(const YamlReader& rd, const YAML::Node& n, Mission& m) {
   if (rd.has(n, "size")) {
     rd.require_sequence(n["size"], path + ".size");
     for (std::size_t i = 0; i < n["size"].size(); ++i) {
+      if (!n["size"][i].IsScalar()) rd.fail(n["size"][i], at_index(path + ".size", i), "must be an element name");
       const std::string name = n["size"][i].Scalar();
       element_ref(rd, m.vehicle, n["size"][i], at_index(path + ".size", i), name);
       p.sized_elements.push_back(name);
@@ -483,9 +498,15 @@ Mission parse_mission(const std::string& text, const std::string& file) {
   if (rd.has(root, "integration")) {
     const YAML::Node n = root["integration"];
     rd.check_keys(n, "integration", {"max_step_atmosphere_s", "max_step_vacuum_s", "output_step_s"});
-    if (rd.has(n, "max_step_atmosphere_s")) m.integration.max_step_atmosphere_s = rd.positive(n, "integration", "max_step_atmosphere_s");
-    if (rd.has(n, "max_step_vacuum_s")) m.integration.max_step_vacuum_s = rd.positive(n, "integration", "max_step_vacuum_s");
-    if (rd.has(n, "output_step_s")) m.integration.output_step_s = rd.positive(n, "integration", "output_step_s");
+    // Bounded both ways: a tiny step would make the flight take forever, a huge one is meaningless.
+    auto step = [&](const char* key, double& s) {
+      if (!rd.has(n, key)) return;
+      s = rd.positive(n, "integration", key);
+      if (s < 1e-3 || s > 1e3) rd.fail(n[key], fmt::format("integration.{}", key), fmt::format("must lie in [0.001, 1000] s, got {}", s));
+    };
+    step("max_step_atmosphere_s", m.integration.max_step_atmosphere_s);
+    step("max_step_vacuum_s", m.integration.max_step_vacuum_s);
+    step("output_step_s", m.integration.output_step_s);
   }
   parse_optimize(rd, root["optimize"], m);
   design::fill_initial_steering(m);

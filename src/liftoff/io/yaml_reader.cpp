@@ -45,8 +45,12 @@ void YamlReader::require_sequence(const YAML::Node& node, const std::string& pat
 void YamlReader::check_keys(const YAML::Node& map, const std::string& path,
                             std::initializer_list<const char*> allowed) const {
   require_map(map, path.empty() ? "(top level)" : path);
+  std::vector<std::string> seen;
   for (const auto& kv : map) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) fail(kv.first, path.empty() ? "(top level)" : path, "keys must be plain names");
+    const std::string key = kv.first.Scalar();
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) fail(kv.first, join(path, key), "duplicate key");
+    seen.push_back(key);
     if (std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) continue;
     std::string best;
     std::size_t best_d = 4;

@@ -187,7 +187,7 @@ SequentialResult run(const Mission& mission, const SequentialOptions& opt) {
   design::SolverOptions so;
   so.max_iterations = opt.inner_max_iterations > 0 ? opt.inner_max_iterations : mission.problem.max_iterations;
   so.tolerance = mission.problem.tolerance;
-  so.verbose = false;
+  so.verbose = opt.inner_verbose;
   const std::string solver = opt.solver.empty() ? mission.problem.solver : opt.solver;
 
   SequentialResult res;
@@ -234,17 +234,36 @@ SequentialResult run(const Mission& mission, const SequentialOptions& opt) {
     res.final_mission = work;
 
     // (b) Trajectory optimisation of the fixed vehicle for maximum payload.
+    // A warm start that does not end optimal is retried once from the file's initial steering.
     design::OptimizationOutcome out;
-    try {
-      design::LaunchProblem problem(work);
-      out = design::optimize(problem, solver, so);
-      res.last_trajectory = design::outcome_json(problem, out);
-    } catch (const std::exception& e) {
+    std::string error;
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      Mission trial = work;
+      if (attempt == 1) {
+        if (it == 1) break;  // the first iteration already starts from the file's steering
+        for (std::size_t p = 0; p < trial.phases.size(); ++p) {
+          trial.phases[p].steering = mission.phases[p].steering;
+          trial.phases[p].duration_s = mission.phases[p].duration_s;
+        }
+        rec.cold_restart = true;
+      }
+      try {
+        design::LaunchProblem problem(trial);
+        out = design::optimize(problem, solver, so);
+        res.last_trajectory = design::outcome_json(problem, out);
+        error.clear();
+      } catch (const std::exception& e) {
+        error = e.what();
+        out.status = "failed";
+      }
+      if (out.status == "optimal" && out.flight.ok()) break;
+    }
+    if (!error.empty()) {
       rec.inner_status = "failed";
       rec.wall_time_s = seconds_since(t0);
       res.history.push_back(rec);
       res.status = "failed";
-      res.message = fmt::format("failed at iteration {}: the trajectory optimisation threw: {}", it, e.what());
+      res.message = fmt::format("failed at iteration {}: the trajectory optimisation threw: {}", it, error);
       break;
     }
     rec.inner_status = out.status;
@@ -343,6 +362,7 @@ nlohmann::json iteration_json(const Iteration& it) {
                       {"payload_error", num(it.payload_error)},
                       {"trajectory_status", it.inner_status},
                       {"trajectory_solver_iterations", it.inner_iterations},
+                      {"trajectory_cold_restart", it.cold_restart},
                       {"trajectory_vf_minus_vi_m_s", num(it.trajectory_vf_minus_vi_m_s)},
                       {"wall_time_s", num(it.wall_time_s)}};
   j["stages"] = nlohmann::json::array();

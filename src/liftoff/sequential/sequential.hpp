@@ -26,6 +26,7 @@ struct SequentialOptions {
   std::string solver;                // empty: the mission's
   int inner_max_iterations = 0;      // 0: the mission's
   bool verbose = false;              // one line per iteration on stderr
+  bool inner_verbose = false;        // the solver's iteration log of every trajectory optimisation
 };
 
 // How the fairing is dropped by the mission's flight sequence, in terms of one stage's burn.
@@ -80,6 +81,7 @@ struct Iteration {
   double payload_error = NAN;         // (opt - design) / design
   std::string inner_status;           // the trajectory optimisation's status, or "sizing infeasible"
   int inner_iterations = 0;
+  bool cold_restart = false;          // the warm start failed; solved again from the file's steering
   double trajectory_vf_minus_vi_m_s = NAN;
   double wall_time_s = 0;
   std::vector<StageIteration> stages;
