@@ -21,6 +21,11 @@ setup:
 	  echo "installing:$$missing"; \
 	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
 	fi
+	@# Coastlines for the maps: Natural Earth as packaged by the npm package world-atlas
+	@# (optional: without it the maps draw without coastlines and say so).
+	@[ -f third_party_data/node_modules/world-atlas/land-50m.json ] || \
+	  (command -v npm >/dev/null && npm install --silent --no-audit --no-fund --prefix third_party_data world-atlas@2) || \
+	  echo "warning: world-atlas not installed; maps will have no coastlines"
 
 build: setup
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 > /dev/null
@@ -28,6 +33,8 @@ build: setup
 
 run: build
 	./$(BUILD)/apps/liftoff optimize $(CASE) --out $(OUT)
+	./$(BUILD)/apps/liftoff plot $(OUT)
+	./$(BUILD)/apps/liftoff kml $(OUT)
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)

@@ -48,7 +48,9 @@ template <class T>
 Attitude<T> attitude_from_direction(const earth::EnuBasis<T>& b, const Vec3<T>& d, double yaw_near) {
   using std::asin; using std::atan2;
   const double pi = 3.14159265358979323846;
-  T pitch = asin(d.dot(b.up) / d.norm());
+  const T sin_pitch = d.dot(b.up) / d.norm();
+  // Rounding can put |sin| a hair above 1 along the vertical: clamp (by value).
+  T pitch = value_of(sin_pitch) >= 1.0 ? T(pi / 2) : value_of(sin_pitch) <= -1.0 ? T(-pi / 2) : T(asin(sin_pitch));
   T yaw = atan2(d.dot(b.east), d.dot(b.north));
   while (value_of(yaw) - yaw_near > pi) yaw -= 2.0 * pi;
   while (value_of(yaw) - yaw_near < -pi) yaw += 2.0 * pi;

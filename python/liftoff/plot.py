@@ -1,0 +1,557 @@
+"""Pictures of a liftoff result directory (matplotlib; see docs/plots.md).
+
+    plot_result(result_dir)   trajectory profiles, altitude vs downrange, ground track / IIP map
+    plot_compare(compare_dir) sequential vs simultaneous trajectories of ``liftoff compare``
+
+A result directory holds trajectory.csv and result.json (liftoff optimize) or summary.json
+(liftoff simulate). Run as ``python3 -m liftoff.plot DIR [--out OUT] [--format png svg]``.
+
+Coastlines come from Natural Earth as packaged by the npm package ``world-atlas``
+(land-50m.json, TopoJSON), installed by ``make`` into third_party_data/; the file is found
+through $LIFTOFF_WORLD_ATLAS (the file or its folder), then third_party_data/ of the source
+tree. Without it the map is drawn without coastlines and a warning says so.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+import warnings
+
+import numpy as np
+
+# The backend is left to matplotlib (inline in notebooks, Agg when headless); the command line
+# (main) draws with Agg. Figures are closed once saved.
+import matplotlib.pyplot as plt
+from matplotlib.ticker import FuncFormatter, MaxNLocator
+
+EARTH_RADIUS_KM = 6371.0088  # mean Earth radius (IUGG) for great-circle downrange [km]
+
+_EVENT_COLOURS = ["tab:red", "tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan", "tab:gray"]
+
+
+class PlotFiles(list):
+    """The list of written files, with ``.data``: the data actually plotted (for checks)."""
+
+    def __init__(self, files=(), data=None):
+        super().__init__(files)
+        self.data = data if data is not None else {}
+
+
+# ---------------------------------------------------------------------------------------------
+# Reading
+# ---------------------------------------------------------------------------------------------
+def read_trajectory(path):
+    """trajectory.csv -> {column: numpy float array}; blank cells (IIP while orbital) are NaN."""
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        try:
+            names = next(reader)
+        except StopIteration:
+            raise ValueError("%s: empty file" % path) from None
+        rows = [r for r in reader if r]
+    cols = {}
+    for i, name in enumerate(names):
+        cols[name] = np.array([float(r[i]) if i < len(r) and r[i] != "" else np.nan for r in rows], dtype=float)
+    return cols
+
+
+def read_result(result_dir):
+    """The JSON of a result directory: result.json (optimize) or summary.json (simulate); {} if neither."""
+    for name in ("result.json", "summary.json"):
+        p = os.path.join(result_dir, name)
+        if os.path.exists(p):
+            with open(p) as f:
+                return json.load(f)
+    return {}
+
+
+def downrange_km(lat_deg, lon_deg):
+    """Great-circle distance [km] of each point from the first one (haversine, mean radius)."""
+    lat = np.radians(np.asarray(lat_deg, dtype=float))
+    lon = np.radians(np.asarray(lon_deg, dtype=float))
+    if lat.size == 0:
+        return lat
+    dlat, dlon = lat - lat[0], lon - lon[0]
+    a = np.sin(dlat / 2) ** 2 + np.cos(lat[0]) * np.cos(lat) * np.sin(dlon / 2) ** 2
+    return 2 * EARTH_RADIUS_KM * np.arcsin(np.sqrt(np.clip(a, 0.0, 1.0)))
+
+
+def iip_bounds(result):
+    """IIP bounds of the mission from result.json "constraints" rows named
+    "IIP latitude|longitude of OBJECT [deg]": [{'object', 'axis' ('latitude'|'longitude'),
+    'lower', 'upper'}] (None where unbounded)."""
+    out = []
+    for c in result.get("constraints", []) or []:
+        name = c.get("name", "")
+        for axis in ("latitude", "longitude"):
+            prefix = "IIP %s of " % axis
+            if name.startswith(prefix):
+                obj = name[len(prefix):].split(" [")[0]
+                out.append({"object": obj, "axis": axis, "lower": c.get("lower"), "upper": c.get("upper")})
+    return out
+
+
+# ---------------------------------------------------------------------------------------------
+# Coastlines (world-atlas TopoJSON)
+# ---------------------------------------------------------------------------------------------
+def _source_dir():
+    env = os.environ.get("LIFTOFF_SOURCE_DIR")
+    if env:
+        return env
+    try:
+        from . import _paths  # written by CMake into the build tree
+        return _paths.SOURCE_DIR
+    except ImportError:
+        return os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+
+
+def find_world_atlas(name="land-50m.json"):
+    """Path of the world-atlas TopoJSON file, or None if it is not installed."""
+    candidates = []
+    env = os.environ.get("LIFTOFF_WORLD_ATLAS")
+    if env:
+        candidates += [env, os.path.join(env, name), os.path.join(env, "node_modules", "world-atlas", name)]
+    candidates.append(os.path.join(_source_dir(), "third_party_data", "node_modules", "world-atlas", name))
+    for c in candidates:
+        if os.path.isfile(c):
+            return c
+    return None
+
+
+def decode_topojson(path, object_name=None):
+    """Decode a TopoJSON file into rings: a list of (N, 2) arrays of (longitude, latitude) [deg].
+
+    Arcs are quantized and delta-encoded: position = cumulative sum of the integer pairs, then
+    scaled by transform.scale and shifted by transform.translate. A polygon ring lists arc
+    indices; a negative index ~i means arc i reversed; consecutive arcs share their end point.
+    """
+    with open(path) as f:
+        topo = json.load(f)
+    tr = topo.get("transform")
+    arcs = []
+    for arc in topo["arcs"]:
+        a = np.asarray(arc, dtype=float).reshape(-1, 2)
+        if tr:
+            a = np.cumsum(a, axis=0) * np.asarray(tr["scale"]) + np.asarray(tr["translate"])
+        arcs.append(a)
+
+    def ring(indices):
+        parts = []
+        for k, i in enumerate(indices):
+            a = arcs[i] if i >= 0 else arcs[~i][::-1]
+            parts.append(a if k == 0 else a[1:])
+        return np.concatenate(parts) if parts else np.zeros((0, 2))
+
+    objects = topo["objects"]
+    names = [object_name] if object_name else list(objects)
+    rings = []
+
+    def walk(g):
+        t = g.get("type")
+        if t == "GeometryCollection":
+            for h in g.get("geometries", []):
+                walk(h)
+        elif t == "Polygon":
+            rings.extend(ring(r) for r in g["arcs"])
+        elif t == "MultiPolygon":
+            for poly in g["arcs"]:
+                rings.extend(ring(r) for r in poly)
+        elif t == "LineString":
+            rings.append(ring(g["arcs"]))
+        elif t == "MultiLineString":
+            rings.extend(ring(r) for r in g["arcs"])
+
+    for n in names:
+        walk(objects[n])
+    return rings
+
+
+# ---------------------------------------------------------------------------------------------
+# Helpers
+# ---------------------------------------------------------------------------------------------
+def _lat_fmt(v, _pos=None):
+    return "%g°%s" % (abs(round(v, 4)), "N" if v > 0 else ("S" if v < 0 else ""))
+
+
+def _lon_fmt(v, _pos=None):
+    w = (v + 180.0) % 360.0 - 180.0
+    return "%g°%s" % (abs(round(w, 4)), "E" if 0 < w < 180 else ("W" if w < 0 else ""))
+
+
+def _event_label(e):
+    obj, ev = e.get("object", ""), e.get("event", "")
+    if ev == "separate":
+        return "%s separation" % obj
+    if ev == "jettison":
+        return "%s jettison" % obj
+    return ("%s %s" % (obj, ev)).strip() or "event"
+
+
+def _events(result):
+    return [e for e in result.get("events", []) or [] if "time_s" in e]
+
+
+def _unwrap_lon(lon, ref):
+    """Longitudes shifted by multiples of 360 deg into [ref - 180, ref + 180)."""
+    return (np.asarray(lon, dtype=float) - ref + 180.0) % 360.0 + ref - 180.0
+
+
+def _save(fig, out_dir, stem, formats, files):
+    for fmt in formats:
+        p = os.path.join(out_dir, "%s.%s" % (stem, fmt))
+        fig.savefig(p, dpi=130 if fmt == "png" else None, bbox_inches="tight")
+        files.append(p)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------------------------------------
+# Figures
+# ---------------------------------------------------------------------------------------------
+def _profiles(traj, result, title):
+    t = traj["time_s"]
+    fig, axes = plt.subplots(3, 2, figsize=(12, 10.5), sharex=True)
+    panels = [
+        ("Altitude [km]", [("altitude_m", 1e-3, "altitude", "tab:blue")]),
+        ("Speed [km/s]", [("inertial_speed_m_s", 1e-3, "inertial", "tab:blue"),
+                          ("relative_speed_m_s", 1e-3, "relative to the atmosphere", "tab:orange")]),
+        ("Dynamic pressure [kPa]", [("dynamic_pressure_Pa", 1e-3, "dynamic pressure", "tab:blue")]),
+        ("Mass [t]", [("mass_kg", 1e-3, "mass", "tab:blue")]),
+        ("Pitch angle [deg]", [("pitch_deg", 1.0, "pitch", "tab:blue")]),
+        ("Aerodynamic angle [deg]", [("alpha_deg", 1.0, "angle of attack", "tab:blue"),
+                                     ("sideslip_deg", 1.0, "sideslip", "tab:orange")]),
+    ]
+    phases = result.get("phases", []) or []
+    events = _events(result)
+    plotted = {}
+    for ax, (ylabel, series) in zip(axes.flat, panels):
+        for k, ph in enumerate(phases):
+            s, e = ph.get("start_s"), ph.get("end_s")
+            if s is not None and e is not None and k % 2 == 1:
+                ax.axvspan(s, e, color="0.93", zorder=0)
+            if s is not None and s > 0:
+                ax.axvline(s, color="0.6", lw=0.8, ls=":", zorder=1)
+        n = 0
+        for col, scale, label, colour in series:
+            if col in traj:
+                ax.plot(t, traj[col] * scale, color=colour, lw=1.6, label=label)
+                plotted[col] = traj[col]
+                n += 1
+        for j, e in enumerate(events):
+            ax.axvline(e["time_s"], color=_EVENT_COLOURS[j % len(_EVENT_COLOURS)], lw=1.1, ls="--")
+        ax.set_ylabel(ylabel)
+        ax.grid(True, alpha=0.3)
+        if n > 1:
+            ax.legend(loc="best", fontsize=8)
+    # Yaw on its own axis (its range differs from the pitch); hidden while the vehicle is
+    # vertical (pitch > 89.5 deg or not given), where the yaw angle is undefined.
+    if "yaw_deg" in traj:
+        pitch = traj.get("pitch_deg", np.zeros_like(t))
+        yaw = np.where(pitch <= 89.5, traj["yaw_deg"], np.nan)
+        ay = axes[2, 0].twinx()
+        ay.plot(t, yaw, color="tab:orange", lw=1.6)
+        ay.set_ylabel("Yaw angle (heading) [deg]", color="tab:orange")
+        ay.tick_params(axis="y", colors="tab:orange")
+        axes[2, 0].set_ylabel("Pitch angle [deg]", color="tab:blue")
+        axes[2, 0].tick_params(axis="y", colors="tab:blue")
+        axes[2, 0].legend(handles=[plt.Line2D([], [], color="tab:blue", label="pitch (left axis)"),
+                                   plt.Line2D([], [], color="tab:orange", label="yaw (right axis; not shown while vertical)")],
+                          loc="center right", fontsize=8)
+        plotted["yaw_deg"] = yaw
+    qt = result.get("max_dynamic_pressure_time_s")
+    qmax = result.get("max_dynamic_pressure_Pa")
+    if qt is not None and qmax is not None:
+        axes[1, 0].plot([qt], [qmax * 1e-3], "kv", ms=6)
+        axes[1, 0].annotate("max q %.1f kPa\nT+%.0f s" % (qmax * 1e-3, qt), (qt, qmax * 1e-3),
+                            textcoords="offset points", xytext=(8, -4), fontsize=8, va="top")
+    for ax in axes[-1]:
+        ax.set_xlabel("Time after lift-off [s]")
+    # One legend for the events and phases, under the title.
+    handles = [plt.Line2D([], [], color=_EVENT_COLOURS[j % len(_EVENT_COLOURS)], ls="--",
+                          label="T+%.0f s %s" % (e["time_s"], _event_label(e))) for j, e in enumerate(events)]
+    if phases:
+        handles.append(plt.Line2D([], [], color="0.6", ls=":", label="phase boundary (shading alternates)"))
+    fig.suptitle(title, fontsize=12)
+    if handles:
+        fig.legend(handles=handles, loc="upper center", ncol=min(4, len(handles)), fontsize=8,
+                   bbox_to_anchor=(0.5, 0.965), frameon=False)
+    if phases:
+        names = "   ".join("%d %s (T+%.0f s)" % (k + 1, p.get("name", ""), p.get("start_s", 0)) for k, p in enumerate(phases))
+        fig.text(0.5, 0.005, "Phases: " + names, ha="center", fontsize=7.5, wrap=True)
+    fig.tight_layout(rect=(0, 0.02, 1, 0.93))
+    return fig, plotted
+
+
+def _altitude_downrange(traj, result, title):
+    lat, lon = traj["latitude_deg"], traj["longitude_deg"]
+    dr = downrange_km(lat, lon)
+    fig, ax = plt.subplots(figsize=(10, 5.5))
+    ax.plot(dr, traj["altitude_m"] * 1e-3, color="tab:blue", lw=1.8, label="trajectory")
+    for j, e in enumerate(_events(result)):
+        if "latitude_deg" in e and "altitude_m" in e:
+            d = downrange_km([lat[0], e["latitude_deg"]], [lon[0], e["longitude_deg"]])[1]
+            ax.plot([d], [e["altitude_m"] * 1e-3], "o", color=_EVENT_COLOURS[j % len(_EVENT_COLOURS)],
+                    label="T+%.0f s %s" % (e["time_s"], _event_label(e)))
+    ax.set_xlabel("Downrange (great-circle distance from the launch site) [km]")
+    ax.set_ylabel("Altitude [km]")
+    ax.set_title(title)
+    ax.grid(True, alpha=0.3)
+    ax.set_xlim(left=0)
+    ax.set_ylim(bottom=0)
+    ax.legend(loc="lower right", fontsize=8)
+    fig.tight_layout()
+    return fig, {"downrange_km": dr, "altitude_km": traj["altitude_m"] * 1e-3}
+
+
+def _map(traj, result, title):
+    lat, lon0 = traj["latitude_deg"], traj["longitude_deg"]
+    ref = float(lon0[0])
+    lon = _unwrap_lon(lon0, ref)
+    ilat = traj.get("iip_latitude_deg", np.full_like(lat, np.nan))
+    ilon = _unwrap_lon(traj.get("iip_longitude_deg", np.full_like(lat, np.nan)), ref)
+    impacts = [p for p in result.get("impact_points", []) or [] if "latitude_deg" in p and "longitude_deg" in p]
+    bounds = iip_bounds(result)
+
+    # Extent: ground track, impact points and the bounds; the IIP trace may leave the map
+    # (just before orbit it sweeps round the globe) and is clipped, with a note.
+    xs = list(lon) + [float(_unwrap_lon(p["longitude_deg"], ref)) for p in impacts]
+    ys = list(lat) + [p["latitude_deg"] for p in impacts]
+    for b in bounds:
+        for v in (b["lower"], b["upper"]):
+            if v is not None:
+                (xs if b["axis"] == "longitude" else ys).append(float(_unwrap_lon(v, ref)) if b["axis"] == "longitude" else v)
+    x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)
+    mx = max(1.5, 0.15 * (x1 - x0))
+    my = max(1.5, 0.12 * (y1 - y0))
+    x0, x1, y0, y1 = x0 - mx, x1 + mx, max(-90.0, y0 - my), min(90.0, y1 + my)
+    coslat = max(0.2, math.cos(math.radians(0.5 * (y0 + y1))))
+    # Widen the narrow side so the map is not a sliver.
+    w, h = (x1 - x0) * coslat, (y1 - y0)
+    if w < 0.6 * h:
+        extra = (0.6 * h / coslat - (x1 - x0)) / 2
+        x0, x1 = x0 - extra, x1 + extra
+
+    fig, ax = plt.subplots(figsize=(8.5, 9))
+    data = {"extent": (x0, x1, y0, y1)}
+    atlas = find_world_atlas()
+    data["coastlines"] = atlas
+    if atlas:
+        try:
+            from matplotlib.patches import Polygon
+            for r in decode_topojson(atlas):
+                if len(r) < 2:
+                    continue
+                rx = _unwrap_lon(r[:, 0], ref)
+                # Rings split where the unwrapping jumps (antimeridian): draw pieces.
+                cut = np.where(np.abs(np.diff(rx)) > 180)[0]
+                if cut.size == 0 and (rx.max() >= x0 and rx.min() <= x1 and r[:, 1].max() >= y0 and r[:, 1].min() <= y1):
+                    ax.add_patch(Polygon(np.column_stack([rx, r[:, 1]]), closed=True, facecolor="#efe9dc",
+                                         edgecolor="#7a6f5a", lw=0.6, zorder=1))
+                elif cut.size:
+                    for seg in np.split(np.arange(len(rx)), cut + 1):
+                        ax.plot(rx[seg], r[seg, 1], color="#7a6f5a", lw=0.6, zorder=1)
+        except (OSError, ValueError, KeyError) as exc:
+            warnings.warn("liftoff.plot: cannot read the coastlines in %s (%s); map drawn without them" % (atlas, exc))
+            data["coastlines"] = None
+    else:
+        warnings.warn("liftoff.plot: coastline data (world-atlas land-50m.json) not found; the map is drawn "
+                      "without coastlines. Install it with make (npm world-atlas into third_party_data/) "
+                      "or set LIFTOFF_WORLD_ATLAS.", stacklevel=3)
+        ax.text(0.01, 0.99, "coastlines not available (world-atlas not installed)", transform=ax.transAxes,
+                fontsize=8, color="0.4", va="top")
+    ax.set_facecolor("#e6f0f8" if data["coastlines"] else "white")
+
+    (gt,) = ax.plot(lon, lat, color="tab:blue", lw=2.0, label="ground track", zorder=4)
+    (it,) = ax.plot(ilon, ilat, color="tab:red", lw=1.4, ls="--", label="IIP trace", zorder=4)
+    ax.plot([lon[0]], [lat[0]], "k^", ms=8, label="launch site", zorder=6)
+    data["ground_track"] = np.asarray(gt.get_xydata())
+    iip_xy = np.asarray(it.get_xydata())
+    data["iip_trace"] = iip_xy
+    data["iip_latitude_deg"] = iip_xy[:, 1]
+    data["iip_longitude_deg"] = (iip_xy[:, 0] + 180.0) % 360.0 - 180.0
+    markers = ["o", "s", "D", "P", "X", "v", "*"]
+    data["impact_points"] = []
+    for j, p in enumerate(impacts):
+        px, py = float(_unwrap_lon(p["longitude_deg"], ref)), p["latitude_deg"]
+        name = p.get("object", "object %d" % (j + 1))
+        ax.plot([px], [py], markers[j % len(markers)], color=_EVENT_COLOURS[j % len(_EVENT_COLOURS)], ms=9,
+                mec="k", label="impact of %s (%s, %s)" % (name, _lat_fmt(py), _lon_fmt(px)), zorder=7)
+        ax.annotate(name, (px, py), textcoords="offset points", xytext=(8, 4), fontsize=9, zorder=8)
+        data["impact_points"].append({"object": name, "latitude_deg": py, "longitude_deg": p["longitude_deg"]})
+    data["iip_bounds"] = []
+    for b in bounds:
+        for side, v in (("≥", b["lower"]), ("≤", b["upper"])):
+            if v is None:
+                continue
+            lab = "IIP bound of %s: %s %s %s" % (b["object"], b["axis"], side,
+                                                 _lon_fmt(v) if b["axis"] == "longitude" else _lat_fmt(v))
+            if b["axis"] == "longitude":
+                vx = float(_unwrap_lon(v, ref))
+                ax.axvline(vx, color="darkgreen", lw=1.8, ls="-.", label=lab, zorder=5)
+            else:
+                ax.axhline(v, color="darkgreen", lw=1.8, ls="-.", label=lab, zorder=5)
+            data["iip_bounds"].append({"object": b["object"], "axis": b["axis"], "value": v, "side": side})
+
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
+    ax.set_aspect(1.0 / coslat)
+    ax.xaxis.set_major_formatter(FuncFormatter(_lon_fmt))
+    ax.yaxis.set_major_formatter(FuncFormatter(_lat_fmt))
+    ax.set_xlabel("Longitude [deg]")
+    ax.set_ylabel("Geodetic latitude [deg]")
+    ax.grid(True, color="0.5", alpha=0.35, lw=0.5)
+    finite = np.isfinite(iip_xy).all(axis=1)
+    if finite.any():
+        out = finite & ((iip_xy[:, 0] < x0) | (iip_xy[:, 0] > x1) | (iip_xy[:, 1] < y0) | (iip_xy[:, 1] > y1))
+        if out.any():
+            last = iip_xy[np.where(finite)[0][-1]]
+            ax.text(0.5, 0.005, "IIP trace leaves the map; last sub-orbital IIP %s, %s" %
+                    (_lat_fmt(round(last[1], 1)), _lon_fmt(round(last[0], 1))),
+                    transform=ax.transAxes, ha="center", va="bottom", fontsize=8, color="tab:red",
+                    bbox=dict(facecolor="white", alpha=0.8, lw=0))
+    ax.xaxis.set_major_locator(MaxNLocator(nbins=6, steps=[1, 2, 5, 10]))
+    ax.yaxis.set_major_locator(MaxNLocator(nbins=8, steps=[1, 2, 5, 10]))
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.07), ncol=2, fontsize=8, frameon=False)
+    ax.set_title(title)
+    fig.tight_layout()
+    return fig, data
+
+
+def plot_result(result_dir, out_dir=None, formats=("png", "svg")):
+    """Draw the pictures of a result directory (trajectory.csv + result.json or summary.json).
+
+    Writes into out_dir (default: result_dir), one file per format:
+      profiles.*            altitude, inertial and relative speed, dynamic pressure, mass, pitch
+                            and yaw, angle of attack and sideslip against time, with phase
+                            boundaries and events;
+      altitude_downrange.*  altitude against the great-circle downrange from the launch site;
+      map.*                 ground track, IIP trace, impact points of the separated objects, IIP
+                            bounds of the mission, coastlines (world-atlas), zoomed to the flight.
+    Returns a PlotFiles: the list of written paths, with ``.data`` = {'profiles': {column: array},
+    'altitude_downrange': {...}, 'map': {'iip_latitude_deg', 'iip_longitude_deg', 'impact_points',
+    'iip_bounds', 'ground_track', 'coastlines', 'extent'}} holding the data actually plotted.
+    """
+    traj_path = os.path.join(result_dir, "trajectory.csv")
+    if not os.path.exists(traj_path):
+        raise FileNotFoundError("%s: no trajectory.csv (not a liftoff result directory)" % result_dir)
+    traj = read_trajectory(traj_path)
+    result = read_result(result_dir)
+    if not result:
+        warnings.warn("liftoff.plot: %s has no result.json or summary.json; no events or phases marked" % result_dir)
+    out_dir = out_dir or result_dir
+    os.makedirs(out_dir, exist_ok=True)
+    title = result.get("mission") or os.path.basename(os.path.normpath(result_dir))
+    files = PlotFiles()
+    fig, d = _profiles(traj, result, title)
+    files.data["profiles"] = d
+    _save(fig, out_dir, "profiles", formats, files)
+    fig, d = _altitude_downrange(traj, result, title)
+    files.data["altitude_downrange"] = d
+    _save(fig, out_dir, "altitude_downrange", formats, files)
+    fig, d = _map(traj, result, title)
+    files.data["map"] = d
+    _save(fig, out_dir, "map", formats, files)
+    return files
+
+
+def plot_compare(compare_dir, out_dir=None, formats=("png", "svg")):
+    """Overlay the sequential and simultaneous trajectories of a ``liftoff compare`` directory.
+
+    Reads DIR/sequential/trajectory.csv and DIR/simultaneous/trajectory.csv (and DIR/compare.json
+    for the title and lift-off masses, if present). Whatever is missing is skipped with a warning;
+    with no trajectory at all nothing is written. Writes compare.* (altitude, inertial speed,
+    pitch against time, altitude against downrange) into out_dir (default compare_dir).
+    Returns a PlotFiles (written paths, ``.data`` = {method: {column: array}}).
+    """
+    files = PlotFiles()
+    summary = {}
+    cj = os.path.join(compare_dir, "compare.json")
+    if os.path.exists(cj):
+        try:
+            with open(cj) as f:
+                summary = json.load(f)
+        except (OSError, ValueError) as exc:
+            warnings.warn("liftoff.plot: cannot read %s (%s)" % (cj, exc))
+    else:
+        warnings.warn("liftoff.plot: %s not found; plotting the trajectories only" % cj)
+    runs = {}
+    for method in ("sequential", "simultaneous"):
+        p = os.path.join(compare_dir, method, "trajectory.csv")
+        if os.path.exists(p):
+            runs[method] = read_trajectory(p)
+        else:
+            warnings.warn("liftoff.plot: %s not found" % p)
+    if not runs:
+        return files
+    masses = {}
+    for method in runs:
+        r = read_result(os.path.join(compare_dir, method))
+        m = r.get("liftoff_mass_kg")
+        if m is None and isinstance(summary.get(method), dict):
+            m = summary[method].get("liftoff_mass_kg")
+        if m is not None:
+            masses[method] = m
+    out_dir = out_dir or compare_dir
+    os.makedirs(out_dir, exist_ok=True)
+    fig, axes = plt.subplots(2, 2, figsize=(12, 8.5))
+    style = {"sequential": ("tab:orange", "--"), "simultaneous": ("tab:blue", "-")}
+    for method, tr in runs.items():
+        colour, ls = style[method]
+        lab = method + (" (lift-off %.1f t)" % (masses[method] * 1e-3) if method in masses else "")
+        t = tr["time_s"]
+        axes[0, 0].plot(t, tr["altitude_m"] * 1e-3, color=colour, ls=ls, label=lab)
+        axes[0, 1].plot(t, tr["inertial_speed_m_s"] * 1e-3, color=colour, ls=ls, label=lab)
+        axes[1, 0].plot(t, tr["pitch_deg"], color=colour, ls=ls, label=lab)
+        axes[1, 1].plot(downrange_km(tr["latitude_deg"], tr["longitude_deg"]), tr["altitude_m"] * 1e-3,
+                        color=colour, ls=ls, label=lab)
+        files.data[method] = tr
+    for ax, yl in zip(axes.flat, ("Altitude [km]", "Inertial speed [km/s]", "Pitch angle [deg]", "Altitude [km]")):
+        ax.set_ylabel(yl)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    for ax in (axes[0, 0], axes[0, 1], axes[1, 0]):
+        ax.set_xlabel("Time after lift-off [s]")
+    axes[1, 1].set_xlabel("Downrange from the launch site [km]")
+    fig.suptitle(summary.get("mission", "") + ("\n" if summary.get("mission") else "") +
+                 "sequential vs simultaneous design")
+    fig.tight_layout()
+    _save(fig, out_dir, "compare", formats, files)
+    return files
+
+
+def main(argv=None):
+    """Command line: python3 -m liftoff.plot DIR [--out OUT] [--format png svg]."""
+    ap = argparse.ArgumentParser(prog="liftoff plot", description="Draw the pictures of a liftoff result directory.")
+    ap.add_argument("dir", help="result directory (trajectory.csv + result.json/summary.json, or a compare directory)")
+    ap.add_argument("--out", help="output directory (default: DIR)")
+    ap.add_argument("--format", nargs="+", default=["png", "svg"], choices=["png", "svg", "pdf"],
+                    help="image formats (default: png svg)")
+    a = ap.parse_args(argv)
+    plt.switch_backend("Agg")
+    if not os.path.isdir(a.dir):
+        print("error: %s: no such directory" % a.dir, file=sys.stderr)
+        return 2
+    written = []
+    try:
+        if os.path.exists(os.path.join(a.dir, "trajectory.csv")):
+            written += plot_result(a.dir, a.out, tuple(a.format))
+        subs = [m for m in ("sequential", "simultaneous") if os.path.exists(os.path.join(a.dir, m, "trajectory.csv"))]
+        if subs or os.path.exists(os.path.join(a.dir, "compare.json")):
+            written += plot_compare(a.dir, a.out, tuple(a.format))
+            for m in subs:
+                written += plot_result(os.path.join(a.dir, m), os.path.join(a.out, m) if a.out else None,
+                                       tuple(a.format))
+    except (OSError, ValueError, KeyError) as exc:
+        print("error: %s" % exc, file=sys.stderr)
+        return 2
+    if not written:
+        print("error: %s: no trajectory.csv (nor a compare result) to plot" % a.dir, file=sys.stderr)
+        return 2
+    for p in written:
+        print(p)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

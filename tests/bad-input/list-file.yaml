@@ -1,0 +1,3 @@
+# expect: must be a mapping
+- name: stage1
+- name: stage2
