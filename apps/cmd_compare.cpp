@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "commands.hpp"
+#include "liftoff/flight/simulate.hpp"
 #include "liftoff/design/optimize.hpp"
 #include "liftoff/io/flight_report.hpp"
 #include "liftoff/io/mission_file.hpp"
@@ -188,7 +189,16 @@ void add_staging(CLI::App& app, Action& action) {
 
         nlohmann::json j = {{"mission", m.name}, {"source_file", o->mission}, {"sequential", seq_j}, {"simultaneous", sim_j}};
         io::ensure_finite(j);
-        io::write_outputs(o->out, {{"compare.json", j.dump(2) + "\n"}});
+        // Each method's trajectory beside compare.json, for the overlay plot (paper Fig. 5).
+        std::vector<std::pair<std::string, std::string>> files = {{"compare.json", j.dump(2) + "\n"}};
+        files.push_back({"simultaneous/trajectory.csv", io::trajectory_csv(outcome.flight, m)});
+        files.push_back({"simultaneous/result.json", sim_j.dump(2) + "\n"});
+        if (seq.design_flown) {
+          const auto seq_flight = flight::simulate(seq.final_mission, flight::nominal_inputs(seq.final_mission));
+          files.push_back({"sequential/trajectory.csv", io::trajectory_csv(seq_flight, seq.final_mission)});
+          files.push_back({"sequential/result.json", seq_j.dump(2) + "\n"});
+        }
+        io::write_outputs(o->out, files);
         print_compare(m, seq_j, sim_j);
         return seq.status == "converged" && outcome.status == "optimal" ? 0 : 1;
       };

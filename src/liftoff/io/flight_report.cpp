@@ -198,8 +198,9 @@ void write_outputs(const std::string& dir, const std::vector<std::pair<std::stri
   fs::create_directories(dir);
   std::vector<std::pair<fs::path, fs::path>> staged;
   for (const auto& [name, content] : files) {
-    const fs::path final_path = fs::path(dir) / name;
-    const fs::path tmp = fs::path(dir) / ("." + name + ".tmp");
+    const fs::path final_path = fs::path(dir) / name;  // name may hold a sub-folder
+    fs::create_directories(final_path.parent_path());
+    const fs::path tmp = final_path.parent_path() / ("." + final_path.filename().string() + ".tmp");
     std::ofstream f(tmp, std::ios::binary);
     f << content;
     if (!f) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
