@@ -43,7 +43,11 @@ TEST_P(Cases, ConvergeWithinTolerancesOfThePaper) {
 INSTANTIATE_TEST_SUITE_P(Paper, Cases,
                          ::testing::Values(PaperCase{"kslv2-case1.yaml", 154185.0, 0.02},
                                            PaperCase{"kslv2-case2.yaml", 166224.0, 0.07},
-                                           PaperCase{"kslv2-case3.yaml", 155388.0, 0.02}));
+                                           PaperCase{"kslv2-case3.yaml", 155388.0, 0.02}),
+                         [](const ::testing::TestParamInfo<PaperCase>& i) {
+                           std::string n = i.param.file;
+                           return n.substr(6, 5);  // "case1"
+                         });
 
 TEST(Cases, Case2DynamicPressureLimitIsActive) {
   const auto o = solve_case("kslv2-case2.yaml");
