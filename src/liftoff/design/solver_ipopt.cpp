@@ -154,7 +154,7 @@ SolveResult solve_ipopt(NlpProblem& problem, const SolverOptions& options) {
     default: r.status = SolveStatus::failed; break;
   }
   r.message = fmt::format("IPOPT return status {}", static_cast<int>(st));
-  if (r.status == SolveStatus::optimal && r.max_violation > 10 * options.constraint_tolerance)
+  if (r.status == SolveStatus::optimal && r.max_violation > 1e-3)  // as in solver_slsqp.cpp
     r.status = SolveStatus::infeasible;
   return r;
 }

@@ -1,7 +1,9 @@
 // SLSQP adapter (NLopt, Debian libnlopt-cxx-dev): the SQP method the paper used (MATLAB's).
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <nlopt.hpp>
 
 #include "liftoff/design/nlp.hpp"
@@ -23,14 +25,22 @@ struct Context {
   double last_violation = 0.0;
 };
 
+// A trial point whose flight fails answers NaN: NLopt's SLSQP then backtracks its line search.
 double objective_cb(unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<Context*>(data);
   Eigen::Map<const Eigen::VectorXd> xv(x, n);
-  const double f = c->p->objective(xv);
-  if (grad) {
-    Eigen::VectorXd gr;
-    c->p->gradient(xv, gr);
-    for (unsigned i = 0; i < n; ++i) grad[i] = gr(i);
+  double f = 0.0;
+  try {
+    f = c->p->objective(xv);
+    if (grad) {
+      Eigen::VectorXd gr;
+      c->p->gradient(xv, gr);
+      for (unsigned i = 0; i < n; ++i) grad[i] = gr(i);
+    }
+  } catch (const std::exception& e) {
+    if (c->o->verbose) fmt::print(stderr, "  (trial point rejected: {})\n", e.what());
+    if (grad) std::fill(grad, grad + n, 0.0);
+    return std::numeric_limits<double>::quiet_NaN();
   }
   ++c->evaluations;
   if (c->o->verbose && grad)
@@ -42,9 +52,15 @@ void constraint_cb(unsigned m, double* result, unsigned n, const double* x, doub
   auto* c = static_cast<Context*>(data);
   Eigen::Map<const Eigen::VectorXd> xv(x, n);
   Eigen::VectorXd g;
-  c->p->constraints(xv, g);
   Eigen::MatrixXd jac;
-  if (grad) c->p->jacobian(xv, jac);
+  try {
+    c->p->constraints(xv, g);
+    if (grad) c->p->jacobian(xv, jac);
+  } catch (const std::exception&) {
+    for (unsigned k = 0; k < m; ++k) result[k] = std::numeric_limits<double>::quiet_NaN();
+    if (grad) std::fill(grad, grad + std::size_t(m) * n, 0.0);
+    return;
+  }
   const std::vector<int>& rows = kind == 0 ? c->split.eq : kind == 1 ? c->split.ineq_upper : c->split.ineq_lower;
   for (unsigned k = 0; k < m; ++k) {
     const int i = rows[k];
@@ -112,7 +128,9 @@ SolveResult solve_slsqp(NlpProblem& problem, const SolverOptions& options) {
   Eigen::VectorXd g;
   problem.constraints(r.x, g);
   r.max_violation = max_violation(g, c.lo, c.hi);
-  const bool feasible = r.max_violation <= 10 * options.constraint_tolerance;
+  // Converged but not feasible: a scaled violation above 1e-3 (1 m, 0.001 deg, 0.01 m/s) is
+  // below every acceptance tolerance; optimize() then checks each row in physical units.
+  const bool feasible = r.max_violation <= 1e-3;
   if (res == nlopt::MAXEVAL_REACHED || res == nlopt::MAXTIME_REACHED) r.status = SolveStatus::iteration_limit;
   else if (res > 0 || res == nlopt::ROUNDOFF_LIMITED) r.status = feasible ? SolveStatus::optimal : SolveStatus::infeasible;
   else r.status = SolveStatus::failed;
