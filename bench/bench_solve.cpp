@@ -28,3 +28,36 @@ BENCHMARK_CAPTURE(BM_Solve, case3_ipopt, "kslv2-case3.yaml", "ipopt")->Unit(benc
 BENCHMARK_CAPTURE(BM_Solve, case1_slsqp, "kslv2-case1.yaml", "slsqp")->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Solve, case2_slsqp, "kslv2-case2.yaml", "slsqp")->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Solve, case3_slsqp, "kslv2-case3.yaml", "slsqp")->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true)->UseRealTime();
+
+// liftoff compare per case: the sequential loop (iterations of staging + trajectory
+// optimisation) beside the simultaneous solve.
+#include "liftoff/sequential/sequential.hpp"
+
+static void BM_Compare(benchmark::State& state, const char* file) {
+  const Mission m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + file);
+  sequential::SequentialOptions so;
+  so.verbose = false;
+  design::SolverOptions dso;
+  dso.verbose = false;
+  int seq_iterations = 0, sim_iterations = 0;
+  double seq_s = 0, sim_s = 0;
+  std::string status;
+  for (auto _ : state) {
+    const auto seq = sequential::run(m, so);
+    seq_iterations = static_cast<int>(seq.history.size());
+    seq_s = seq.wall_time_s;
+    status = seq.status;
+    design::LaunchProblem p(m);
+    const auto o = design::optimize(p, "ipopt", dso);
+    sim_iterations = o.solve.iterations;
+    sim_s = o.wall_time_s;
+  }
+  state.counters["seq_iterations"] = seq_iterations;
+  state.counters["seq_s"] = seq_s;
+  state.counters["sim_iterations"] = sim_iterations;
+  state.counters["sim_s"] = sim_s;
+  state.SetLabel("sequential " + status);
+}
+BENCHMARK_CAPTURE(BM_Compare, case1, "kslv2-case1.yaml")->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Compare, case2, "kslv2-case2.yaml")->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Compare, case3, "kslv2-case3.yaml")->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true)->UseRealTime();
