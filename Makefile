@@ -13,7 +13,7 @@ PACKAGES := cmake g++ make pkg-config libeigen3-dev coinor-libipopt-dev libnlopt
   libbenchmark-dev libboost-dev pybind11-dev python3-pybind11 python3-dev python3-numpy \
   python3-matplotlib python3-pytest
 
-.PHONY: setup build run test bench clean
+.PHONY: setup build run test bench sanitize fuzz clean
 
 setup:
 	@missing=""; for p in $(PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
@@ -42,5 +42,19 @@ test: build
 bench: build
 	./$(BUILD)/bench/liftoff_bench
 
+# Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (a subset: the paper-case
+# solves are left to the Release run to keep CI short).
+sanitize: setup
+	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIFTOFF_SANITIZE=ON -DPython3_EXECUTABLE=/usr/bin/python3 > /dev/null
+	cmake --build build-asan -j$(JOBS) --target liftoff_unit_tests
+	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	  ./build-asan/tests/liftoff_unit_tests --gtest_filter='-Cases*:Paper*:Sequential.Case1*'
+
+# Fuzz the mission-file loader with libFuzzer (clang), FUZZ_SECONDS long.
+FUZZ_SECONDS ?= 60
+fuzz: setup
+	@dpkg -s clang libclang-rt-14-dev >/dev/null 2>&1 || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq clang libclang-rt-14-dev)
+	bash fuzz/build_and_run.sh $(FUZZ_SECONDS)
+
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) build-asan out
