@@ -2,7 +2,9 @@
 // holds within the acceptance tolerances, lift-off masses are within a few percent of the paper's.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <random>
+#include <sstream>
 
 #include "liftoff/design/optimize.hpp"
 #include "liftoff/io/mission_file.hpp"
@@ -90,4 +92,22 @@ TEST(Cases, PerturbedStartsReachTheSameOptimum) {
     ASSERT_EQ(r.status, design::SolveStatus::optimal) << "seed " << seed;
     EXPECT_NEAR(r.objective / lo_ref, 1.0, 1e-3) << "seed " << seed;
   }
+}
+
+TEST(Cases, StructuralLoadLimitIsActiveAndInDegrees) {
+  // Case I plus q alpha <= 10 kPa deg: the pitch-over softens and the limit is active.
+  std::ifstream f(case_path("kslv2-case1.yaml"));
+  std::stringstream text;
+  text << f.rdbuf() << "  max_q_alpha_kPa_deg: 10\n";
+  const Mission m = io::parse_mission(text.str(), "case1-qalpha.yaml");
+  EXPECT_NEAR(*m.problem.max_q_alpha_Pa_rad, 10e3 * constants::deg, 1e-9);  // 174.5 Pa rad
+  design::LaunchProblem p(m);
+  design::SolverOptions so;
+  so.verbose = false;
+  const auto o = design::optimize(p, "ipopt", so);
+  ASSERT_EQ(o.status, "optimal");
+  double qa_max = 0;
+  for (const auto& s : o.flight.samples) qa_max = std::max(qa_max, s.dynamic_pressure_Pa * std::abs(s.alpha_rad));
+  EXPECT_NEAR(qa_max / constants::deg, 10e3, 10.0);  // [Pa deg], active
+  EXPECT_GT(o.flight.liftoff_mass_kg, 154406.0 * 1.05);  // it costs mass
 }

@@ -48,6 +48,22 @@ TEST(Flight, FixedStepMatchesAdaptiveReferenceAtInsertion) {
   EXPECT_LT((fixed.final.v_eci - ref.final.v_eci).norm(), 0.01);
 }
 
+TEST(Flight, ReferenceFlightFixedStepMatchesAdaptive) {
+  const Mission m = io::load_mission(case_path("kslv2-reference.yaml"));
+  const auto in = flight::nominal_inputs(m);
+  const auto fixed = flight::simulate(m, in);
+  flight::SimulationOptions ao;
+  ao.adaptive = true;
+  const auto ref = flight::simulate(m, in, ao);
+  ASSERT_TRUE(fixed.ok() && ref.ok());
+  EXPECT_LT((fixed.final.r_eci - ref.final.r_eci).norm(), 10.0);
+  EXPECT_LT((fixed.final.v_eci - ref.final.v_eci).norm(), 0.01);
+  // The events happen at the same times in both (durations do not depend on the integrator).
+  ASSERT_EQ(fixed.events.size(), ref.events.size());
+  for (std::size_t k = 0; k < fixed.events.size(); ++k)
+    EXPECT_NEAR(fixed.events[k].state.time_s, ref.events[k].state.time_s, 1e-9);
+}
+
 TEST(Flight, HittingTheGroundEndsCleanly) {
   // Pitch over to the horizon right after the vertical rise: the vehicle comes down.
   Mission m = io::load_mission(case_path("kslv2-reference.yaml"));

@@ -159,7 +159,7 @@ nlohmann::json outcome_json(const LaunchProblem& problem, const OptimizationOutc
   j["constraints"] = nlohmann::json::array();
   for (const auto& c : o.constraints) {
     const bool qa = c.name.find("[Pa rad]") != std::string::npos;
-    auto u = [&](double v) -> nlohmann::json { return qa && std::isfinite(v) ? nlohmann::json(v * kDeg) : unit(c.name, v); };
+    auto u = [&](double v) -> nlohmann::json { return qa && std::isfinite(v) ? nlohmann::json(v / kDeg) : unit(c.name, v); };  // Pa rad -> Pa deg
     j["constraints"].push_back({{"name", display(c.name)}, {"value", u(c.value)}, {"lower", u(c.lower)}, {"upper", u(c.upper)},
                                 {"satisfied", c.satisfied}, {"reflown_value", u(c.reflown_value)},
                                 {"reflown_satisfied", c.reflown_satisfied}});

@@ -454,7 +454,7 @@ void parse_optimize(const YamlReader& rd, const YAML::Node& n, Mission& m) {
   }
   if (rd.has(n, "target_orbit")) parse_orbit(rd, n["target_orbit"], p.orbit, m);
   if (rd.has(n, "max_dynamic_pressure_kPa")) p.max_dynamic_pressure_Pa = rd.positive(n, path, "max_dynamic_pressure_kPa") * 1e3;
-  if (rd.has(n, "max_q_alpha_kPa_deg")) p.max_q_alpha_Pa_rad = rd.positive(n, path, "max_q_alpha_kPa_deg") * 1e3 / kDeg;
+  if (rd.has(n, "max_q_alpha_kPa_deg")) p.max_q_alpha_Pa_rad = rd.positive(n, path, "max_q_alpha_kPa_deg") * 1e3 * kDeg;
   if (rd.has(n, "max_axial_acceleration_g")) p.max_axial_acceleration_m_s2 = rd.positive(n, path, "max_axial_acceleration_g") * constants::g0_m_s2;
   if (rd.has(n, "impact_points")) {
     rd.require_sequence(n["impact_points"], path + ".impact_points");
