@@ -49,7 +49,7 @@ TEST(Flight, FixedStepMatchesAdaptiveReferenceAtInsertion) {
 }
 
 TEST(Flight, ReferenceFlightFixedStepMatchesAdaptive) {
-  const Mission m = io::load_mission(case_path("kslv2-reference.yaml"));
+  Mission m = io::load_mission(case_path("kslv2-reference.yaml"));
   const auto in = flight::nominal_inputs(m);
   const auto fixed = flight::simulate(m, in);
   flight::SimulationOptions ao;

@@ -19,7 +19,7 @@ struct LaunchSite {
 };
 
 struct IntegrationSettings {
-  double max_step_atmosphere_s = 1.0;  // fixed RK4 step bound while the stage-1 phases fly [s]
+  double max_step_atmosphere_s = 0.5;  // fixed RK4 step bound while the stage-1 phases fly [s]
   double max_step_vacuum_s = 5.0;      // fixed RK4 step bound above [s]
   double output_step_s = 1.0;          // output rows of the adaptive re-flight [s]
 };
