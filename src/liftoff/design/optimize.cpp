@@ -93,14 +93,8 @@ OptimizationOutcome optimize(LaunchProblem& problem, const std::string& solver, 
   // Re-flown values: orbit and impact rows from its events and final state; path maxima from
   // its dense samples.
   if (out.reflown.ok()) {
-    std::vector<double> rv(cons.size(), NAN);
-    for (std::size_t i = 0; i < cons.size(); ++i) {
-      const auto k = cons[i].kind;
-      if (k == ConstraintKind::dynamic_pressure || k == ConstraintKind::q_alpha || k == ConstraintKind::axial_acceleration) continue;
-      rv[i] = 0;  // filled below
-    }
-    // Evaluate with a fixed-step-shaped sample list: use the problem's evaluator on a copy
-    // whose samples are the dense ones, then reduce.
+    // The evaluator indexes path rows by fixed-step sample; on the dense re-flight those rows
+    // are replaced by the maxima over all its samples.
     flight::FlightResult<double> dense = out.reflown;
     double qmax = 0, qamax = 0, axmax = 0;
     for (const auto& s : dense.samples) {
