@@ -84,3 +84,42 @@ TEST(Flight, LossesAddUpToTheDeltaVBudget) {
   const double gain = fr.final.v_eci.norm() - fr.initial.v_eci.norm();
   EXPECT_NEAR(ideal, gain + fr.final.losses.total_m_s(), 0.005 * ideal);
 }
+
+TEST(Flight, StrapOnBoostersBurnBesideTheCoreAndDrop) {
+  // Two identical boosters ignite with stage 1 and are dropped at their burn-out.
+  const std::string yaml = R"(
+name: boosters
+launch_site: {latitude_deg: 34.4, longitude_deg: 127.5, altitude_m: 140}
+vehicle:
+  payload_mass_kg: 3000
+  stages:
+    - {name: core, exhaust_velocity_m_s: 2923, mass_flow_kg_s: 1017, nozzle_exit_area_m2: 3.6,
+       structural_mass_kg: 14900, propellant_mass_kg: 128200, reference_area_m2: 9.6, drag_coefficient: 0.3}
+    - {name: upper, exhaust_velocity_m_s: 3188, mass_flow_kg_s: 60, structural_mass_kg: 3000, propellant_mass_kg: 30000}
+  boosters:
+    - {name: srb, count: 2, exhaust_velocity_m_s: 2600, mass_flow_kg_s: 200, structural_mass_kg: 2000,
+       propellant_mass_kg: 12000}
+flight:
+  - {phase: rise, burn: [core, srb], duration_s: 10, steering: vertical}
+  - {phase: kick, burn: [core, srb], duration_s: 10, steering: {pitch_deg: [86], yaw_deg: [90]}}
+  - {phase: boosters, burn: [core, srb], until: burnout srb, steering: gravity_turn, events: [separate srb]}
+  - {phase: core, burn: [core], until: burnout, steering: gravity_turn, events: [separate core]}
+  - {phase: upper, burn: [upper], until: burnout, steering: {pitch_deg: [20, 0], yaw_deg: [90, 90]}}
+)";
+  const Mission m = io::parse_mission(yaml, "boosters.yaml");
+  const auto fr = flight::simulate(m, flight::nominal_inputs(m));
+  ASSERT_TRUE(fr.ok()) << fr.message;
+  EXPECT_NEAR(fr.liftoff_mass_kg, 3000 + 143100 + 33000 + 2 * 14000, 1e-6);
+  // Boosters burn m_p / mdot = 60 s; the core then burns the rest of its 126.06 s.
+  EXPECT_NEAR(fr.phases[0].duration_s + fr.phases[1].duration_s + fr.phases[2].duration_s, 60.0, 1e-9);
+  EXPECT_NEAR(fr.phases[3].duration_s, 128200.0 / 1017.0 - 60.0, 1e-9);
+  ASSERT_EQ(fr.events.size(), 2u);
+  EXPECT_EQ(fr.events[0].object, "srb");
+  EXPECT_NEAR(fr.events[0].dropped_mass_kg, 2 * 2000.0, 1e-6);  // empty casings
+  // Mass right after the booster drop: lift-off minus all burnt propellant minus the casings.
+  const double burnt = 60.0 * (1017.0 + 2 * 200.0);
+  EXPECT_NEAR(fr.phases[3].start.mass_kg, fr.liftoff_mass_kg - burnt - 4000.0, 1e-6);
+  // The boosters' delta-v and losses count to the core stage they burn beside.
+  EXPECT_EQ(fr.phases[2].stage_of_record, 0);
+  EXPECT_NEAR(fr.final.mass_kg, 3000 + 3000, 1e-6);
+}
