@@ -111,3 +111,14 @@ TEST(Cases, StructuralLoadLimitIsActiveAndInDegrees) {
   EXPECT_NEAR(qa_max / constants::deg, 10e3, 10.0);  // [Pa deg], active
   EXPECT_GT(o.flight.liftoff_mass_kg, 154406.0 * 1.05);  // it costs mass
 }
+
+TEST(Cases, MaxFinalMassWithAFreeCutOff) {
+  // The Table 2 vehicle, masses fixed, stage 3 cut off when the orbit is reached.
+  const auto o = solve_case("kslv2-max-final-mass.yaml");
+  ASSERT_EQ(o.status, "optimal");
+  const auto& last = o.flight.phases.back();
+  EXPECT_LT(last.duration_s, 10800.0 / 21.5);            // cut off before burn-out
+  const double left = 10800.0 - 21.5 * last.duration_s;  // propellant still on board
+  EXPECT_GT(left, 0.0);
+  EXPECT_NEAR(o.flight.final.mass_kg, 3000.0 + 1800.0 + left, 1e-6);
+}
