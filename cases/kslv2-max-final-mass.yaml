@@ -1,6 +1,5 @@
 # KSLV-II (Nuri) as in the paper's Table 2, flown with a plausible sequence.
 # The Table 2 vehicle (fixed masses) with a free stage-3 cut-off: maximise the mass in orbit.
-# (liftoff optimize with objective max_payload: 3089 kg), rounded to 0.01 deg.
 # Sources: Ko et al., Table 2; ../shared/reference/README.md sections 1, 4, 5, 9.
 name: KSLV-II Table 2 vehicle, maximum final mass with a free stage-3 cut-off
 
