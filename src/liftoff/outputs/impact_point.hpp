@@ -126,6 +126,24 @@ T ellipsoid_radius_along(const Vec3<T>& u, const earth::EarthModel& earth) {
 
 }  // namespace detail
 
+namespace detail {
+// The impact point of a Kepler solution: latitude of the direction u with tan(lat) =
+// u_z / ((1 - e2) rho) (e2 = 0: geocentric; e2 of the ellipsoid: geodetic of its surface point),
+// Earth-fixed longitude at the time of impact.
+template <class T>
+ImpactPoint<T> impact_point_from(const KeplerImpact<T>& k, const T& time_s, const earth::EarthModel& earth,
+                                 double e2) {
+  const Vec3<T>& u = k.u_impact;
+  ImpactPoint<T> p;
+  p.latitude_rad = atan2s(u.z(), T((1.0 - e2) * safe_sqrt(T(u.x() * u.x() + u.y() * u.y()))));
+  p.longitude_rad = earth_fixed_longitude(u, time_s, k.time_of_flight_s, earth.rotation_rad_s);
+  p.time_to_impact_s = k.time_of_flight_s;
+  p.central_angle_rad = k.central_angle_rad;
+  p.u_impact_eci = u;
+  return p;
+}
+}  // namespace detail
+
 // Analytic IIP on the sphere of radius impact_radius_m (e.g. earth.equatorial_radius_m, or a
 // radius plus an impact altitude). Uses earth.gm_m3_s2 and earth.rotation_rad_s only (the shape
 // and J2 are ignored). Latitude is geocentric.
@@ -136,16 +154,7 @@ std::optional<ImpactPoint<T>> analytic_iip(const Vec3<T>& r_eci, const Vec3<T>& 
   using std::sqrt;
   const auto k = detail::kepler_impact(r_eci, v_eci, earth.gm_m3_s2, T(impact_radius_m));
   if (!k) return std::nullopt;
-  const Vec3<T>& u = k->u_impact;
-  ImpactPoint<T> p;
-  p.latitude_rad =
-      detail::atan2s(u.z(), detail::safe_sqrt(T(u.x() * u.x() + u.y() * u.y())));
-  p.longitude_rad =
-      detail::earth_fixed_longitude(u, time_s, k->time_of_flight_s, earth.rotation_rad_s);
-  p.time_to_impact_s = k->time_of_flight_s;
-  p.central_angle_rad = k->central_angle_rad;
-  p.u_impact_eci = u;
-  return p;
+  return detail::impact_point_from(*k, time_s, earth, 0.0);  // geocentric latitude
 }
 
 // Analytic IIP on the ellipsoid: R = the geocentric radius of the ellipsoid along the impact
@@ -169,17 +178,7 @@ std::optional<ImpactPoint<T>> analytic_iip_ellipsoid(const Vec3<T>& r_eci, const
     if (!k) return std::nullopt;
     if (it < kIipEllipsoidIterations) R = detail::ellipsoid_radius_along(k->u_impact, earth);
   }
-  const Vec3<T>& u = k->u_impact;
-  const double e2 = earth.eccentricity_squared();
-  ImpactPoint<T> p;
-  p.latitude_rad = detail::atan2s(
-      u.z(), T((1.0 - e2) * detail::safe_sqrt(T(u.x() * u.x() + u.y() * u.y()))));
-  p.longitude_rad =
-      detail::earth_fixed_longitude(u, time_s, k->time_of_flight_s, earth.rotation_rad_s);
-  p.time_to_impact_s = k->time_of_flight_s;
-  p.central_angle_rad = k->central_angle_rad;
-  p.u_impact_eci = u;
-  return p;
+  return detail::impact_point_from(*k, time_s, earth, earth.eccentricity_squared());  // geodetic
 }
 
 // Compiled once in impact_point.cpp for double and liftoff::AD.
