@@ -72,6 +72,46 @@ TEST(EngineeringChecks, StepAndRateOfAHandBuiltTrajectory) {
   EXPECT_FALSE(find(checks, "lift-off thrust-to-weight").flagged);  // 1.53 >= 1.15
 }
 
+// The mission's own limits are the ranges, converted from SI to the display units (kPa, kPa deg, g):
+// a q-alpha limit of 100 kPa deg given in the file is 100 kPa deg on the check (it was shown as
+// 0.0305 kPa deg, converted by deg twice, and flagged every q-alpha).
+TEST(EngineeringChecks, MissionLimitsAreTheRangesInDisplayUnits) {
+  Mission m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-reference.yaml");
+  m.problem.max_dynamic_pressure_Pa = 25e3;                    // 25 kPa
+  m.problem.max_q_alpha_Pa_rad = 100e3 * kDeg;                 // 100 kPa deg
+  m.problem.max_axial_acceleration_m_s2 = 6.0 * constants::g0_m_s2;  // 6 g
+  flight::FlightResult<double> f;
+  f.phases.resize(1);
+  for (int k = 0; k < 3; ++k) {
+    flight::StepSample<double> s;
+    s.r_eci = s.v_eci = Vec3d::Zero();
+    s.phase = 0;
+    s.time_s = 10.0 * k;
+    s.pitch_rad = 80.0 * kDeg;
+    s.yaw_rad = 1.0;
+    s.thrust_N = 3e6;
+    s.mass_kg = 2e5;
+    s.dynamic_pressure_Pa = 1e4 * (k + 1);               // 10, 20, 30 kPa
+    s.alpha_rad = (k == 1 ? 6.0 : 1.0) * kDeg;           // q-alpha 10, 120, 30 kPa deg
+    s.axial_acceleration_m_s2 = 15.0 + k;
+    f.samples.push_back(s);
+  }
+  const auto checks = outputs::engineering_checks(f, m);
+  const auto& qa = find(checks, "max q-alpha");
+  EXPECT_NEAR(qa.value, 120.0, 1e-9);
+  ASSERT_TRUE(qa.upper.has_value());
+  EXPECT_NEAR(*qa.upper, 100.0, 1e-9);
+  EXPECT_TRUE(qa.flagged);
+  const auto& q = find(checks, "max dynamic pressure");
+  EXPECT_NEAR(*q.upper, 25.0, 1e-12);
+  EXPECT_TRUE(q.flagged);  // 30 kPa > 25 kPa
+  const auto& ax = find(checks, "max axial acceleration");
+  EXPECT_NEAR(*ax.upper, 6.0, 1e-12);
+  EXPECT_FALSE(ax.flagged);  // 17 / g0 = 1.73 g < 6 g
+  m.problem.max_q_alpha_Pa_rad = 150e3 * kDeg;  // 150 kPa deg: 120 is within it
+  EXPECT_FALSE(find(outputs::engineering_checks(f, m), "max q-alpha").flagged);
+}
+
 // The reference flight of Table 2: lift-off T/W from eq. 17 by hand (US76 layer-0 pressure formula),
 // and the heat flux at fairing jettison as 0.5 rho v_rel^3 of the flown state.
 TEST(EngineeringChecks, ReferenceFlightLiftoffThrustToWeightByHand) {

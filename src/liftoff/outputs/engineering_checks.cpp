@@ -89,7 +89,7 @@ std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<doub
   {
     const auto qa = [](const auto& x) { return x.dynamic_pressure_Pa * std::abs(x.alpha_rad); };
     const auto& s = by(qa);
-    const auto [hi, basis] = limit_of(spec.max_q_alpha_Pa_rad, 1e-3 * kDeg, kMaxQAlpha_kPa_deg,
+    const auto [hi, basis] = limit_of(spec.max_q_alpha_Pa_rad, 1e-3 / kDeg, kMaxQAlpha_kPa_deg,
                                       "our screening value (no published structural limit in our references)");
     out.push_back(make("max q-alpha", qa(s) / 1e3 / kDeg, "kPa deg", s.time_s, std::nullopt, hi, basis));
   }
