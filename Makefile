@@ -8,13 +8,26 @@ OUT ?= out/case1
 JOBS ?= 2
 # Extra CMake arguments; CI passes -DLIFTOFF_WERROR=ON (warnings are errors).
 CMAKE_ARGS ?=
+# Compiler cache (Debian's ccache, in PACKAGES): a rebuild of unchanged sources is a cache hit,
+# also from another clone of the tree (paths are hashed relative to the clone: CCACHE_BASEDIR).
+# A fresh machine starts with an empty cache and builds everything (docs/reliability.md, "CI").
+# CCACHE=off builds without it.
+CCACHE ?= $(shell command -v ccache 2>/dev/null)
+ifneq ($(CCACHE),off)
+ifneq ($(CCACHE),)
+LAUNCHER := -DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE)
+export CCACHE_BASEDIR := $(CURDIR)
+export CCACHE_NOHASHDIR := 1
+export CCACHE_SLOPPINESS := time_macros,include_file_mtime,include_file_ctime
+endif
+endif
 
 # Debian packages the build and the tests need (dpkg -s decides what is missing).
 PACKAGES := cmake g++ make pkg-config libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev \
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
   libbenchmark-dev libboost-dev pybind11-dev python3-pybind11 python3-dev python3-numpy \
   python3-matplotlib python3-pytest libssl-dev python3-jsonschema python3-setuptools python3-venv \
-  python3-pip python3-distributed python3-yaml gcovr
+  python3-pip python3-distributed python3-yaml gcovr ccache
 
 .PHONY: setup build run test bench sanitize fuzz coverage clean
 
@@ -31,7 +44,7 @@ setup:
 	  echo "warning: world-atlas not installed; maps will have no coastlines"
 
 build: setup
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 $(CMAKE_ARGS) > /dev/null
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 $(LAUNCHER) $(CMAKE_ARGS) > /dev/null
 	cmake --build $(BUILD) -j$(JOBS)
 
 run: build
@@ -55,7 +68,7 @@ SANITIZE_FLAGS ?= -O1 -g1 -DNDEBUG
 SANITIZE_FILTER ?= -Cases*:Paper*:Sequential.Case1*:MultipleShootingTest.CasesOneToThree*:MultipleShootingTest.TwentyNodes*:RangeSafetySolve.Antimeridian*:TradeSweep.SameResults*:*LauncherSolve.*:SphereEarth.*:EngineeringChecks.PaperCase*
 sanitize: setup
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS_SANITIZE="$(SANITIZE_FLAGS)" \
-	  -DLIFTOFF_SANITIZE=ON -DPython3_EXECUTABLE=/usr/bin/python3 > /dev/null
+	  -DLIFTOFF_SANITIZE=ON -DPython3_EXECUTABLE=/usr/bin/python3 $(LAUNCHER) > /dev/null
 	cmake --build build-asan -j$(JOBS) --target liftoff_unit_tests
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  bash .ci/gtest_shards.sh ./build-asan/tests/liftoff_unit_tests $(JOBS) '$(SANITIZE_FILTER)'
@@ -71,7 +84,7 @@ fuzz: setup
 coverage: setup
 	cmake -S . -B build-coverage -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS="--coverage -O1" \
 	  -DCMAKE_EXE_LINKER_FLAGS=--coverage -DCMAKE_SHARED_LINKER_FLAGS=--coverage \
-	  -DPython3_EXECUTABLE=/usr/bin/python3 > /dev/null
+	  -DPython3_EXECUTABLE=/usr/bin/python3 $(LAUNCHER) > /dev/null
 	cmake --build build-coverage -j$(JOBS) --target liftoff_unit_tests liftoff_cli
 	find build-coverage -name '*.gcda' -delete
 	cd build-coverage && ctest -j$(JOBS) -R '^(cli\.|[A-Z])' -E '^Python' --output-on-failure || true
