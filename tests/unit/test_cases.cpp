@@ -10,6 +10,7 @@
 
 #include "liftoff/design/optimize.hpp"
 #include "liftoff/io/mission_file.hpp"
+#include "liftoff/outputs/engineering_checks.hpp"
 
 using namespace liftoff;
 
@@ -119,6 +120,29 @@ TEST(Cases, StructuralLoadLimitIsActiveAndInDegrees) {
   for (const auto& s : o.flight.samples) qa_max = std::max(qa_max, s.dynamic_pressure_Pa * std::abs(s.alpha_rad));
   EXPECT_NEAR(qa_max / constants::deg, 10e3, 10.0);  // [Pa deg], active
   EXPECT_GT(o.flight.liftoff_mass_kg, 154406.0 * 1.05);  // it costs mass
+}
+
+TEST(Cases, Case1AxialAccelerationLimitIsActive) {
+  // Case I peaks at 5.80 g (stage-1 burn-out); with a 5 g limit the optimum is heavier and the
+  // limit is active, and the engineering check sits on it without being flagged.
+  std::ifstream f(case_path("kslv2-case1.yaml"));
+  std::stringstream text;
+  text << f.rdbuf() << "  max_axial_acceleration_g: 5\n";
+  const Mission m = io::parse_mission(text.str(), "case1-axial.yaml");
+  design::LaunchProblem p(m);
+  design::SolverOptions so;
+  so.verbose = false;
+  const auto o = design::optimize(p, "ipopt", so);
+  ASSERT_TRUE(design::accepted(o.status)) << o.status;
+  double axial_max = 0;
+  for (const auto& s : o.flight.samples) axial_max = std::max(axial_max, s.axial_acceleration_m_s2);
+  EXPECT_NEAR(axial_max / constants::g0_m_s2, 5.0, 5e-3);  // active
+  EXPECT_GT(o.flight.liftoff_mass_kg, 154406.0 * 1.01);    // it costs mass (158,077 kg measured)
+  for (const auto& c : outputs::engineering_checks(o.reflown, m))
+    if (c.name == "max axial acceleration") {
+      EXPECT_NEAR(c.value, 5.0, 5e-3);
+      EXPECT_FALSE(c.flagged) << c.value;
+    }
 }
 
 TEST(Cases, MaxFinalMassWithAFreeCutOff) {

@@ -26,10 +26,14 @@ constexpr double kMaxDynamicPressure_kPa = 60.0;    // our screening value, abov
 constexpr double kMaxQAlpha_kPa_deg = 100.0;        // our screening value (no published limit in our references)
 constexpr double kMaxFairingHeatFlux_W_m2 = 1135.0; // Falcon User's Guide section 4.3.9 (reference README sec. 10)
 
+// A value on its range's end to within this relative margin is not flagged: an active mission limit
+// holds to the optimizer's constraint tolerance (Case I at 5 g: 5 g + 2e-6 %), not to the last digit.
+constexpr double kFlagMargin = 1e-5;
+
 EngineeringCheck make(std::string name, double value, std::string unit, double time_s, std::optional<double> lo,
                       std::optional<double> hi, std::string basis) {
   EngineeringCheck c{std::move(name), value, std::move(unit), time_s, lo, hi, false, std::move(basis)};
-  c.flagged = (lo && value < *lo) || (hi && value > *hi);
+  c.flagged = (lo && value < *lo - kFlagMargin * std::abs(*lo)) || (hi && value > *hi + kFlagMargin * std::abs(*hi));
   return c;
 }
 
