@@ -184,7 +184,7 @@ void add_staging(CLI::App& app, Action& action) {
     cmd->callback([o, &action] {
       action = [o] {
         { io::OutputDir check_out(o->out); }  // --out checked before any work (issue 15)
-        const Mission m = io::load_mission(o->mission);
+        const io::MissionFile m = io::load_mission(o->mission);
         if (!m.problem.present)
           throw io::InputError(fmt::format("{}: optimize: an optimize section is required for liftoff compare", o->mission));
         // A fixed vehicle (max_payload, max_final_mass): nothing to size, so the sequential loop reduces to its trajectory step,

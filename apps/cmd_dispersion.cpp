@@ -40,7 +40,7 @@ void add_dispersion(CLI::App& app, Action& action) {
       if (mission_file.empty()) mission_file = (fs::path(o->result_dir) / "mission.yaml").string();
       if (!fs::exists(mission_file))
         throw io::InputError(fmt::format("{}: no mission file; give --mission FILE (the mission this result was optimised from)", mission_file));
-      const Mission m = io::load_mission(mission_file);
+      const io::MissionFile m = io::load_mission(mission_file);
       const auto inputs = io::inputs_from_result((fs::path(o->result_dir) / "result.json").string(), m);
       const safety::Zone* land = nullptr;
       if (!o->no_land) {
@@ -55,7 +55,7 @@ void add_dispersion(CLI::App& app, Action& action) {
       opt.seed = o->seed;
       opt.threads = o->threads;
       opt.land = land;
-      const auto r = safety::run_dispersion(m, inputs, opt);
+      const auto r = safety::run_dispersion(m, m.problem.safety, inputs, opt);
       nlohmann::json j = io::dispersion_json(r, m, opt);
       // The re-flight check of the undispersed optimum: drop zones at separation, keep-out
       // zones at every dense sample (adaptive Dormand-Prince, 0.25 s), as optimize checks q.
@@ -67,7 +67,7 @@ void add_dispersion(CLI::App& app, Action& action) {
       // Accepted within 0.01 deg of arc (1.1 km), the tolerance optimize reports impact rows with:
       // an optimum on a zone's edge re-flies a few metres either side of it.
       const double tolerance_m = 0.01 * constants::deg * m.earth.equatorial_radius_m;
-      for (const auto& c : safety::check_range_safety(reflown, m, tolerance_m)) {
+      for (const auto& c : safety::check_range_safety(reflown, m, m.problem.safety, tolerance_m)) {
         j["nominal_range_safety"].push_back({{"check", c.what}, {"holds", c.holds}, {"min_margin_m", c.margin_m},
                                              {"time_s", c.time_s}, {"latitude_deg", c.latitude_deg},
                                              {"longitude_deg", c.longitude_deg}, {"samples_checked", c.samples_checked},

@@ -38,7 +38,7 @@ void add_optimize(CLI::App& app, Action& action) {
   cmd->callback([o, &action] {
     action = [o] {
       io::OutputDir out(o->out);  // checked before any work
-      Mission m = io::load_mission(o->mission);
+      io::MissionFile m = io::load_mission(o->mission);
       if (!m.problem.present)
         throw io::InputError(fmt::format("{}: optimize: missing (required for liftoff optimize)", o->mission));
       if (!o->initial_guess.empty()) {  // io/warm_start.hpp
@@ -69,7 +69,7 @@ void add_optimize(CLI::App& app, Action& action) {
         result["diagnosis"] = d.to_json();
         for (const auto& f : d.findings) fmt::print(stderr, "  diagnosis: {}\n", f);
       }
-      result["engineering_checks"] = io::engineering_checks_json(outputs::engineering_checks(outcome.reflown.ok() ? outcome.reflown : outcome.flight, m));
+      result["engineering_checks"] = io::engineering_checks_json(outputs::engineering_checks(outcome.reflown.ok() ? outcome.reflown : outcome.flight, m, m.problem.declared_limits()));
       result["sensitivities"] = trade::sensitivities_json(problem, outcome);  // hook: trade/sensitivity.hpp
       io::ensure_finite(result);
       out.publish({{"trajectory.csv", io::trajectory_csv(outcome.flight, m)}, {"result.json", result.dump(2) + "\n"}});

@@ -28,7 +28,7 @@ void add_simulate(CLI::App& app, Action& action) {
   cmd->callback([o, &action] {
     action = [o] {
       io::OutputDir out(o->out);  // checked before any work
-      const Mission m = io::load_mission(o->mission);
+      const io::MissionFile m = io::load_mission(o->mission);
       out.lock();
       const auto inputs = flight::nominal_inputs(m);
       flight::SimulationOptions so;
@@ -36,7 +36,7 @@ void add_simulate(CLI::App& app, Action& action) {
       so.output_step_s = m.integration.output_step_s;
       const auto fr = flight::simulate(m, inputs, so);
       nlohmann::json summary = io::flight_json(fr, m, inputs);
-      summary["engineering_checks"] = io::engineering_checks_json(outputs::engineering_checks(fr, m));
+      summary["engineering_checks"] = io::engineering_checks_json(outputs::engineering_checks(fr, m, m.problem.declared_limits()));
       io::ensure_finite(summary);
       out.publish({{"trajectory.csv", io::trajectory_csv(fr, m)}, {"summary.json", summary.dump(2) + "\n"}});
       if (o->json) fmt::print("{}\n", summary.dump(2));

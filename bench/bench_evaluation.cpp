@@ -14,7 +14,7 @@ using namespace liftoff;
 namespace {
 
 design::LaunchProblem make_problem(const char* file, design::Transcription t) {
-  Mission m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + file);
+  io::MissionFile m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + file);
   m.problem.transcription = t;
   m.problem.transcription_given = true;
   return design::LaunchProblem(m);

@@ -10,14 +10,14 @@
 using namespace liftoff;
 
 namespace {
-const Mission& reference() {
-  static const Mission m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-reference.yaml");
+const io::MissionFile& reference() {
+  static const io::MissionFile m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-reference.yaml");
   return m;
 }
 }  // namespace
 
 static void BM_ReferenceFlight(benchmark::State& state) {
-  const Mission& m = reference();
+  const io::MissionFile& m = reference();
   const auto in = flight::nominal_inputs(m);
   for (auto _ : state) benchmark::DoNotOptimize(flight::simulate(m, in).final.mass_kg);
 }
@@ -25,7 +25,7 @@ BENCHMARK(BM_ReferenceFlight)->Unit(benchmark::kMillisecond);
 
 static void BM_Case1JacobianEvaluation(benchmark::State& state) {
   // One flight on AutoDiff scalars: objective, constraints and their exact derivatives.
-  static const Mission m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-case1.yaml");
+  static const io::MissionFile m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-case1.yaml");
   design::LaunchProblem p(m);
   Eigen::VectorXd x = p.initial_point();
   Eigen::MatrixXd jac;

@@ -8,7 +8,7 @@
 using namespace liftoff;
 
 static void BM_Solve(benchmark::State& state, const char* file, const char* solver) {
-  const Mission m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + file);
+  const io::MissionFile m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + file);
   design::SolverOptions so;
   so.verbose = false;
   int iterations = 0;
@@ -27,7 +27,7 @@ BENCHMARK_CAPTURE(BM_Solve, case2_ipopt, "kslv2-case2.yaml", "ipopt")->Unit(benc
 BENCHMARK_CAPTURE(BM_Solve, case3_ipopt, "kslv2-case3.yaml", "ipopt")->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
 // The same solves in single shooting (multiple shooting is the default above).
 static void BM_SolveSingleShooting(benchmark::State& state, const char* file) {
-  Mission m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + file);
+  io::MissionFile m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + file);
   m.problem.transcription = design::Transcription::single_shooting;
   m.problem.transcription_given = true;
   design::SolverOptions so;
@@ -51,7 +51,7 @@ BENCHMARK_CAPTURE(BM_Solve, case3_slsqp, "kslv2-case3.yaml", "slsqp")->Unit(benc
 #include "liftoff/sequential/sequential.hpp"
 
 static void BM_Compare(benchmark::State& state, const char* file) {
-  const Mission m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + file);
+  const io::MissionFile m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + file);
   sequential::SequentialOptions so;
   so.verbose = false;
   design::SolverOptions dso;

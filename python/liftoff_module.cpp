@@ -162,25 +162,25 @@ PYBIND11_MODULE(_liftoff, mod) {
     }
   };
 
-  py::class_<Mission>(mod, "Mission",
+  py::class_<io::MissionFile>(mod, "Mission",
                       "A validated mission (vehicle, launch site, phases, optional optimize section). "
                       "Create it with load_mission() or parse_mission().")
-      .def(py::init<const Mission&>(), py::arg("other"),
+      .def(py::init<const io::MissionFile&>(), py::arg("other"),
            "Mission(other): a copy (the Python class liftoff.Mission derives from this one)")
       .def_readonly("name", &Mission::name, "the mission's name")
       .def_readonly("source_file", &Mission::source_file, "the file it was read from")
       .def_readonly("source_sha256", &Mission::source_sha256, "SHA-256 of the text as read (result.json mission_file.sha256)")
       .def_property_readonly(
           "phase_names",
-          [](const Mission& m) {
+          [](const io::MissionFile& m) {
             std::vector<std::string> n;
             for (const auto& p : m.phases) n.push_back(p.name);
             return n;
           },
           "names of the flight phases, in order")
-      .def_property_readonly("has_optimize", [](const Mission& m) { return m.problem.present; },
+      .def_property_readonly("has_optimize", [](const io::MissionFile& m) { return m.problem.present; },
                              "True if the mission has an optimize section")
-      .def("__repr__", [](const Mission& m) { return "<liftoff.Mission '" + m.name + "'>"; });
+      .def("__repr__", [](const io::MissionFile& m) { return "<liftoff.Mission '" + m.name + "'>"; });
 
   mod.def(
       "yaml_to_json",
@@ -202,7 +202,7 @@ PYBIND11_MODULE(_liftoff, mod) {
 
   mod.def(
       "simulate",
-      [as_input_error](const Mission& m, bool adaptive, const std::string& out) {
+      [as_input_error](const io::MissionFile& m, bool adaptive, const std::string& out) {
         const auto inputs = as_input_error([&] { return flight::nominal_inputs(m); });
         flight::SimulationOptions so;
         so.adaptive = adaptive;
@@ -224,12 +224,12 @@ PYBIND11_MODULE(_liftoff, mod) {
 
   mod.def(
       "optimize",
-      [as_input_error](const Mission& written, const std::string& solver_in, int max_iterations, bool verbose,
+      [as_input_error](const io::MissionFile& written, const std::string& solver_in, int max_iterations, bool verbose,
                        const std::string& out, const std::string& warm_start) {
         if (!written.problem.present)
           throw io::InputError(written.source_file + ": optimize: missing (required for liftoff optimize)");
         // warm_start: an earlier result.json's text (io/warm_start.hpp), empty for the program's guess.
-        const Mission m = warm_start.empty() ? written : as_input_error([&] {
+        const io::MissionFile m = warm_start.empty() ? written : as_input_error([&] {
           nlohmann::json j;
           try {
             j = nlohmann::json::parse(warm_start);

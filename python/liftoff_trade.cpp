@@ -62,7 +62,7 @@ PYBIND11_MODULE(_trade, mod) {
         {
           py::gil_scoped_release release;
           const auto axes = axes_of(keys, single);
-          const Mission m = trade::mission_with(YAML::Load(text), file, axes, point_values);
+          const io::MissionFile m = trade::mission_with(YAML::Load(text), file, axes, point_values);
           Eigen::VectorXd x0;
           if (warm) x0 = Eigen::Map<const Eigen::VectorXd>(warm->data(), long(warm->size()));
           r = trade::solve_point(m, warm ? &x0 : nullptr, {solver, max_iterations});

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const liftoff::Mission mission = liftoff::io::load_mission(argv[1]);
+    const liftoff::io::MissionFile mission = liftoff::io::load_mission(argv[1]);
     liftoff::design::LaunchProblem problem(mission);
     liftoff::design::SolverOptions options;
     options.max_iterations = mission.problem.max_iterations;

@@ -12,13 +12,6 @@ import sys
 
 INCLUDE = re.compile(r'^\s*#\s*include\s*"liftoff/([a-z_]+)/([^"]+)"', re.M)
 
-# Includes that break the layering today and are being removed (each names its issue).
-KNOWN = {
-    ("mission/mission.hpp", "design/problem_spec.hpp"),  # issue 15: Mission without the problem
-    ("mission/mission.hpp", "safety/safety_spec.hpp"),   # issue 15: Mission without the safety spec
-}
-
-
 def read_graph(path):
     graph = {}
     for line in pathlib.Path(path).read_text().splitlines():
@@ -54,7 +47,7 @@ def violations(graph, root):
             for m in INCLUDE.finditer(text):
                 target, header = m.group(1), m.group(2)
                 line = text.count("\n", 0, m.start()) + 1
-                if target not in allowed and (rel, f"{target}/{header}") not in KNOWN:
+                if target not in allowed:
                     out.append(f"src/liftoff/{rel}:{line}: includes liftoff/{target}/{header}, "
                                f"but {folder.name} is not above {target} (it links: "
                                f"{' '.join(sorted(allowed - {folder.name})) or 'nothing'})")

@@ -17,7 +17,7 @@ namespace {
 std::string case_path(const char* name) { return std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + name; }
 
 design::OptimizationOutcome solve_case(const char* file) {
-  const Mission m = io::load_mission(case_path(file));
+  const io::MissionFile m = io::load_mission(case_path(file));
   design::LaunchProblem p(m);
   design::SolverOptions so;
   so.verbose = false;
@@ -77,7 +77,7 @@ TEST(Cases, Case3ImpactLongitudeIsActive) {
 }
 
 TEST(Cases, PerturbedStartsReachTheSameOptimum) {
-  const Mission m = io::load_mission(case_path("kslv2-case1.yaml"));
+  const io::MissionFile m = io::load_mission(case_path("kslv2-case1.yaml"));
   design::SolverOptions so;
   so.verbose = false;
   design::LaunchProblem base(m);
@@ -108,7 +108,7 @@ TEST(Cases, StructuralLoadLimitIsActiveAndInDegrees) {
   std::ifstream f(case_path("kslv2-case1.yaml"));
   std::stringstream text;
   text << f.rdbuf() << "  max_q_alpha_kPa_deg: 10\n";
-  const Mission m = io::parse_mission(text.str(), "case1-qalpha.yaml");
+  const io::MissionFile m = io::parse_mission(text.str(), "case1-qalpha.yaml");
   EXPECT_NEAR(*m.problem.max_q_alpha_Pa_rad, 10e3 * constants::deg, 1e-9);  // 174.5 Pa rad
   design::LaunchProblem p(m);
   design::SolverOptions so;

@@ -23,7 +23,7 @@ using namespace liftoff;
 namespace {
 std::string case_path(const char* name) { return std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + name; }
 
-void size(Mission& m, int element, double tw, const char* propellant) {
+void size(io::MissionFile& m, int element, double tw, const char* propellant) {
   m.vehicle.elements[element].engine_sizing =
       vehicle::EngineSizing{tw, io::engine_mass_per_thrust_kg_N(propellant), propellant};
 }
@@ -37,14 +37,14 @@ double check_value(const std::vector<outputs::EngineeringCheck>& checks, const s
 }  // namespace
 
 TEST(EngineSizing, ThrustToWeightAtIgnitionIsTheRequestedOne) {
-  Mission m = io::load_mission(case_path("kslv2-case1.yaml"));
+  io::MissionFile m = io::load_mission(case_path("kslv2-case1.yaml"));
   size(m, 0, 1.45, "lox_kerosene");
   size(m, 1, 1.10, "lox_kerosene");
   size(m, 2, 0.60, "storable");
   const auto in = flight::nominal_inputs(m);
   const auto f = flight::simulate(m, in);
   ASSERT_TRUE(f.ok()) << f.message;
-  const auto checks = outputs::engineering_checks(f, m);
+  const auto checks = outputs::engineering_checks(f, m, m.problem.declared_limits());
   EXPECT_NEAR(check_value(checks, "lift-off thrust-to-weight"), 1.45, 1e-9);
   // Upper stages are sized on vacuum thrust; the check flies the ambient pressure at ignition.
   EXPECT_NEAR(check_value(checks, "thrust-to-weight at ignition of stage2"), 1.10, 2e-3);
@@ -67,11 +67,11 @@ TEST(EngineSizing, ThrustToWeightAtIgnitionIsTheRequestedOne) {
   bigger.structural_mass_kg[2] *= 2.0;
   const auto f2 = flight::simulate(m, bigger);
   ASSERT_TRUE(f2.ok()) << f2.message;
-  EXPECT_NEAR(check_value(outputs::engineering_checks(f2, m), "lift-off thrust-to-weight"), 1.45, 1e-9);
+  EXPECT_NEAR(check_value(outputs::engineering_checks(f2, m, m.problem.declared_limits()), "lift-off thrust-to-weight"), 1.45, 1e-9);
 }
 
 TEST(EngineSizing, UnsizedEnginesAreTheFilesExactly) {
-  const Mission m = io::load_mission(case_path("kslv2-case1.yaml"));
+  const io::MissionFile m = io::load_mission(case_path("kslv2-case1.yaml"));
   const auto in = flight::nominal_inputs(m);
   const auto eng = flight::sized_engines(m, in.structural_mass_kg, in.payload_mass_kg, 0);
   for (std::size_t e = 0; e < eng.size(); ++e) {
@@ -83,7 +83,7 @@ TEST(EngineSizing, UnsizedEnginesAreTheFilesExactly) {
 // The derivatives of thrust and mass flow with respect to the masses, against central differences.
 TEST(EngineSizing, JacobianMatchesCentralDifferences) {
   for (auto t : {design::Transcription::single_shooting, design::Transcription::multiple_shooting}) {
-    Mission m = io::load_mission(case_path("kslv2-case1.yaml"));
+    io::MissionFile m = io::load_mission(case_path("kslv2-case1.yaml"));
     size(m, 0, 1.35, "lox_kerosene");
     size(m, 1, 1.2, "lox_kerosene");
     size(m, 2, 0.55, "storable");
@@ -96,16 +96,16 @@ TEST(EngineSizing, JacobianMatchesCentralDifferences) {
 }
 
 TEST(EngineSizing, PayloadCostFallsAgainstFixedEnginesOnCaseIAt3750kg) {
-  auto solve = [](Mission m) {
+  auto solve = [](io::MissionFile m) {
     m.vehicle.payload_mass_kg = 3750.0;
     design::LaunchProblem p(m);
     design::SolverOptions so;
     so.verbose = false;
     return design::optimize(p, "ipopt", so);
   };
-  const Mission fixed = io::load_mission(case_path("kslv2-case1.yaml"));
+  const io::MissionFile fixed = io::load_mission(case_path("kslv2-case1.yaml"));
   const auto a = solve(fixed);
-  Mission sized = fixed;
+  io::MissionFile sized = fixed;
   size(sized, 0, 1.32, "lox_kerosene");  // the file's engines at its Table 2 masses (docs/models/engine-sizing.md)
   size(sized, 1, 1.30, "lox_kerosene");
   const auto b = solve(sized);
@@ -115,7 +115,7 @@ TEST(EngineSizing, PayloadCostFallsAgainstFixedEnginesOnCaseIAt3750kg) {
   RecordProperty("fixed_kg_per_kg", std::to_string(ca));
   RecordProperty("sized_kg_per_kg", std::to_string(cb));
   EXPECT_LT(cb, ca) << "fixed " << a.flight.liftoff_mass_kg << " kg, sized " << b.flight.liftoff_mass_kg << " kg";
-  EXPECT_NEAR(check_value(outputs::engineering_checks(b.flight, sized), "lift-off thrust-to-weight"), 1.32, 1e-6);
+  EXPECT_NEAR(check_value(outputs::engineering_checks(b.flight, sized, sized.problem.declared_limits()), "lift-off thrust-to-weight"), 1.32, 1e-6);
 }
 
 // Sea-level thrust or Isp instead of the exit area: Case I's stage 1 (A_e 3.6 m^2, T_vac = 2923 *
@@ -132,7 +132,7 @@ TEST(EngineSizing, SeaLevelThrustOrIspGivesTheExitArea) {
                                  fmt::format("      isp_sea_level_s: {:.17g}\n", t_sl_N / (1017.0 * constants::g0_m_s2))}) {
     std::string t = text;
     t.replace(t.find(from), from.size(), key);
-    const Mission m = io::parse_mission(t, "sea-level.yaml");
+    const io::MissionFile m = io::parse_mission(t, "sea-level.yaml");
     EXPECT_NEAR(m.vehicle.elements[0].engine.nozzle_exit_area_m2, 3.6, 1e-9) << key;
   }
 }

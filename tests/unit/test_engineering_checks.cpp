@@ -37,7 +37,7 @@ TEST(EngineeringChecks, AttitudeAngleEqualsTheAngleBetweenDirectionVectors) {
 }
 
 TEST(EngineeringChecks, StepAndRateOfAHandBuiltTrajectory) {
-  const Mission m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-reference.yaml");
+  const io::MissionFile m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-reference.yaml");
   flight::FlightResult<double> f;
   auto sample = [&](int phase, double t, double pitch_deg, double q_Pa, double alpha_deg) {
     flight::StepSample<double> s;
@@ -59,7 +59,7 @@ TEST(EngineeringChecks, StepAndRateOfAHandBuiltTrajectory) {
   sample(0, 12.0, 82.0, 2e4, 2.0);    // 3 deg/s
   sample(1, 12.0, 72.0, 2e4, -8.0);   // a 10 deg step at the boundary
   sample(1, 20.0, 70.0, 3e4, 0.5);
-  const auto checks = outputs::engineering_checks(f, m);
+  const auto checks = outputs::engineering_checks(f, m, m.problem.declared_limits());
   EXPECT_NEAR(find(checks, "largest attitude step").value, 10.0, 1e-9);
   EXPECT_TRUE(find(checks, "largest attitude step").flagged);
   EXPECT_NEAR(find(checks, "largest attitude rate").value, 3.0, 1e-9);
@@ -75,11 +75,11 @@ TEST(EngineeringChecks, StepAndRateOfAHandBuiltTrajectory) {
 // The reference flight of Table 2: lift-off T/W from eq. 17 by hand (US76 layer-0 pressure formula),
 // and the heat flux at fairing jettison as 0.5 rho v_rel^3 of the flown state.
 TEST(EngineeringChecks, ReferenceFlightLiftoffThrustToWeightByHand) {
-  const Mission m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-reference.yaml");
+  const io::MissionFile m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-reference.yaml");
   const auto in = flight::nominal_inputs(m);
   const auto f = flight::simulate(m, in);
   ASSERT_TRUE(f.ok());
-  const auto checks = outputs::engineering_checks(f, m);
+  const auto checks = outputs::engineering_checks(f, m, m.problem.declared_limits());
   // Thrust at the pad: v_ex mdot - A_e p(140 m); US76 p(140 m) = 99,654 Pa (geopotential 139.997 m, layer 0).
   const double p_site = 101325.0 * std::pow(1.0 - 0.0065 * 139.997 / 288.15, 9.80665 * 28.9644 / (8314.32 * 0.0065));
   const double thrust = 2923.0 * 1017.0 - 3.6 * p_site;
@@ -103,7 +103,7 @@ TEST(EngineeringChecks, ReferenceFlightLiftoffThrustToWeightByHand) {
 
 namespace {
 design::OptimizationOutcome solve_file(const char* name) {
-  const Mission m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + name);
+  const io::MissionFile m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + name);
   design::LaunchProblem p(m);
   design::SolverOptions so;
   so.verbose = false;
@@ -114,8 +114,8 @@ design::OptimizationOutcome solve_file(const char* name) {
 TEST(EngineeringChecks, PaperCaseOneStepsItsAttitudeAndTheContinuousCaseDoesNot) {
   const auto paper = solve_file("kslv2-case1.yaml");
   ASSERT_TRUE(design::accepted(paper.status)) << paper.status;
-  const Mission mp = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-case1.yaml");
-  const auto paper_checks = outputs::engineering_checks(paper.reflown, mp);  // kept: find() returns into it
+  const io::MissionFile mp = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-case1.yaml");
+  const auto paper_checks = outputs::engineering_checks(paper.reflown, mp, mp.problem.declared_limits());  // kept: find() returns into it
   const auto& step_paper = find(paper_checks, "largest attitude step");
   EXPECT_NEAR(step_paper.value, 10.19, 0.05);  // measured; issue 11 measured 10.2 deg by hand
   EXPECT_TRUE(step_paper.flagged);
@@ -123,8 +123,8 @@ TEST(EngineeringChecks, PaperCaseOneStepsItsAttitudeAndTheContinuousCaseDoesNot)
   const auto cont = solve_file("kslv2-case1-continuous.yaml");
   ASSERT_TRUE(design::accepted(cont.status)) << cont.status;
   EXPECT_TRUE(cont.reflown_constraints_hold);
-  const Mission mc = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-case1-continuous.yaml");
-  const auto checks = outputs::engineering_checks(cont.reflown, mc);
+  const io::MissionFile mc = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-case1-continuous.yaml");
+  const auto checks = outputs::engineering_checks(cont.reflown, mc, mc.problem.declared_limits());
   EXPECT_LT(find(checks, "largest attitude step").value, 0.1);
   EXPECT_FALSE(find(checks, "largest attitude step").flagged);
   EXPECT_LT(find(checks, "max q-alpha").value, 0.6 * find(paper_checks, "max q-alpha").value);

@@ -17,7 +17,7 @@ namespace {
 std::string source(const std::string& rel) { return std::string(LIFTOFF_SOURCE_DIR) + "/" + rel; }
 
 // The loader fills the guess; reopen every pitch-yaw node to run the rule again and read its report.
-design::FirstGuess refill(Mission& m) {
+design::FirstGuess refill(io::MissionFile& m) {
   for (auto& ph : m.phases)
     if (ph.steering.kind == flight::SteeringKind::pitch_yaw)
       for (std::size_t j = 0; j < ph.steering.pitch_rad.size(); ++j) ph.steering.pitch_rad[j] = std::nan("");
@@ -30,7 +30,7 @@ class LauncherGuess : public ::testing::TestWithParam<const char*> {};
 // The guess flies for every real launcher (Delta II: a known gap, docs/first-guess.md), ends the gravity turn at the aimed flight-path angle
 // (or at the gentlest kick allowed when even that flies flatter), and ends at the target altitude.
 TEST_P(LauncherGuess, FliesAndMeetsItsAims) {
-  Mission m = io::load_mission(source(std::string("cases/launchers/") + GetParam() + "-min-mass.yaml"));
+  io::MissionFile m = io::load_mission(source(std::string("cases/launchers/") + GetParam() + "-min-mass.yaml"));
   const auto g = refill(m);
   ASSERT_TRUE(g.filled);
   EXPECT_TRUE(g.searched) << g.note;
@@ -51,8 +51,8 @@ INSTANTIATE_TEST_SUITE_P(Launchers, LauncherGuess,
 
 // Angles written in the file are the user's: the guess leaves them alone.
 TEST(FirstGuess, LeavesHandWrittenAnglesAlone) {
-  Mission m = io::load_mission(source("cases/kslv2-reference.yaml"));
-  const Mission before = m;
+  io::MissionFile m = io::load_mission(source("cases/kslv2-reference.yaml"));
+  const io::MissionFile before = m;
   const auto g = design::fill_initial_steering(m);
   EXPECT_FALSE(g.filled);
   for (std::size_t p = 0; p < m.phases.size(); ++p) EXPECT_EQ(m.phases[p].steering.pitch_rad, before.phases[p].steering.pitch_rad);
@@ -61,7 +61,7 @@ TEST(FirstGuess, LeavesHandWrittenAnglesAlone) {
 // Case I from the guess: the rule reproduces the paper-case optimum (pinned in test_cases) and its
 // kick is steeper than the old fixed 87 deg.
 TEST(FirstGuess, CaseOneKickFromTheSearch) {
-  Mission m = io::load_mission(source("cases/kslv2-case1.yaml"));
+  io::MissionFile m = io::load_mission(source("cases/kslv2-case1.yaml"));
   const auto g = refill(m);
   EXPECT_TRUE(g.searched) << g.note;
   EXPECT_NEAR(g.turn_end_flight_path_rad, g.turn_end_aim_rad, 0.1 * constants::deg);

@@ -13,7 +13,7 @@ std::string case_path(const char* name) { return std::string(LIFTOFF_SOURCE_DIR)
 }  // namespace
 
 TEST(Flight, BurnTimesAreMpOverMdot) {
-  const Mission m = io::load_mission(case_path("kslv2-reference.yaml"));
+  const io::MissionFile m = io::load_mission(case_path("kslv2-reference.yaml"));
   const auto in = flight::nominal_inputs(m);
   const auto fr = flight::simulate(m, in);
   ASSERT_TRUE(fr.ok()) << fr.message;
@@ -32,7 +32,7 @@ TEST(Flight, BurnTimesAreMpOverMdot) {
 
 TEST(Flight, FixedStepMatchesAdaptiveReferenceAtInsertion) {
   // The optimum of Case I, flown with the fixed RK4 steps and with Dormand-Prince at 1e-11.
-  const Mission m = io::load_mission(case_path("kslv2-case1.yaml"));
+  const io::MissionFile m = io::load_mission(case_path("kslv2-case1.yaml"));
   design::LaunchProblem p(m);
   design::SolverOptions so;
   so.verbose = false;
@@ -49,7 +49,7 @@ TEST(Flight, FixedStepMatchesAdaptiveReferenceAtInsertion) {
 }
 
 TEST(Flight, ReferenceFlightFixedStepMatchesAdaptive) {
-  Mission m = io::load_mission(case_path("kslv2-reference.yaml"));
+  io::MissionFile m = io::load_mission(case_path("kslv2-reference.yaml"));
   const auto in = flight::nominal_inputs(m);
   const auto fixed = flight::simulate(m, in);
   flight::SimulationOptions ao;
@@ -66,7 +66,7 @@ TEST(Flight, ReferenceFlightFixedStepMatchesAdaptive) {
 
 TEST(Flight, HittingTheGroundEndsCleanly) {
   // Pitch over to the horizon right after the vertical rise: the vehicle comes down.
-  Mission m = io::load_mission(case_path("kslv2-reference.yaml"));
+  io::MissionFile m = io::load_mission(case_path("kslv2-reference.yaml"));
   m.phases[1].steering.pitch_rad = {0.0};
   const auto fr = flight::simulate(m, flight::nominal_inputs(m));
   EXPECT_EQ(fr.status, flight::FlightStatus::ground_impact);
@@ -77,7 +77,7 @@ TEST(Flight, HittingTheGroundEndsCleanly) {
 TEST(Flight, LossesAddUpToTheDeltaVBudget) {
   // sum of ideal stage delta-v = (V_f - V_i) + losses, up to the drag direction and J2
   // (paper Tables 3-5 identity): 31 m/s of 9828 on the reference flight.
-  const Mission m = io::load_mission(case_path("kslv2-reference.yaml"));
+  const io::MissionFile m = io::load_mission(case_path("kslv2-reference.yaml"));
   const auto fr = flight::simulate(m, flight::nominal_inputs(m));
   double ideal = 0.0;
   for (const auto& p : fr.phases) ideal += p.ideal_delta_v_m_s;
@@ -106,7 +106,7 @@ flight:
   - {phase: core, burn: [core], until: burnout, steering: gravity_turn, events: [separate core]}
   - {phase: upper, burn: [upper], until: burnout, steering: {pitch_deg: [20, 0], yaw_deg: [90, 90]}}
 )";
-  const Mission m = io::parse_mission(yaml, "boosters.yaml");
+  const io::MissionFile m = io::parse_mission(yaml, "boosters.yaml");
   const auto fr = flight::simulate(m, flight::nominal_inputs(m));
   ASSERT_TRUE(fr.ok()) << fr.message;
   EXPECT_NEAR(fr.liftoff_mass_kg, 3000 + 143100 + 33000 + 2 * 14000, 1e-6);

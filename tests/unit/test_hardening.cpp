@@ -48,7 +48,7 @@ TEST(LoaderAccepts, InclinationReachableFromTheGeocentricLatitude) {
 TEST(LoaderAccepts, ImpactLongitudeBoxAcrossTheAntimeridian) {
   const std::string t = replaced(case_text("kslv2-case1.yaml"), "optimize:",
                                  "optimize:\n  impact_points:\n    - {object: fairing, longitude_deg: {min: 170, max: -170}}");
-  Mission m;
+  io::MissionFile m;
   ASSERT_NO_THROW(m = io::parse_mission(t, "wrap.yaml"));
   bool found = false;
   for (const auto& c : m.problem.impacts)
@@ -68,7 +68,7 @@ TEST(LoaderAccepts, CircularWithZeroEccentricityAndTheCasesAsTheyAre) {
 
 // SLSQP (NLopt) on Case I reaches the IPOPT optimum (pinned in test_cases.cpp: 154,406 kg).
 TEST(Solvers, SlsqpSolvesCase1) {
-  const Mission m = io::parse_mission(case_text("kslv2-case1.yaml"), "kslv2-case1.yaml");
+  const io::MissionFile m = io::parse_mission(case_text("kslv2-case1.yaml"), "kslv2-case1.yaml");
   design::LaunchProblem p(m);
   design::SolverOptions so;
   so.verbose = false;
@@ -81,10 +81,10 @@ TEST(Solvers, SlsqpSolvesCase1) {
 // `hold`: the thrust keeps the inertial direction it had at the end of the previous phase.
 TEST(Steering, HoldKeepsTheInertialThrustDirection) {
   std::string t = replaced(case_text("kslv2-reference.yaml"), "name:", "name:");
-  const Mission m0 = io::parse_mission(t, "ref.yaml");
+  const io::MissionFile m0 = io::parse_mission(t, "ref.yaml");
   // Fly the reference, then the same with the last phase's steering replaced by hold.
   const std::size_t last = m0.phases.size() - 1;
-  Mission m = m0;
+  io::MissionFile m = m0;
   m.phases[last].steering = flight::Steering{};
   m.phases[last].steering.kind = flight::SteeringKind::hold;
   const auto fr = flight::simulate(m, flight::nominal_inputs(m));

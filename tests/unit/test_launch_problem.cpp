@@ -14,7 +14,7 @@ namespace {
 std::string case_path(const char* name) { return std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + name; }
 
 void check_jacobian(const char* file, design::Transcription t) {
-  Mission m = io::load_mission(case_path(file));
+  io::MissionFile m = io::load_mission(case_path(file));
   m.problem.transcription = t;
   design::LaunchProblem p(m);
   const char* tn = t == design::Transcription::multiple_shooting ? "multiple shooting" : "single shooting";
@@ -60,7 +60,7 @@ TEST(LaunchProblem, JacobianMatchesCentralDifferencesMultipleShooting) {
 }
 
 TEST(LaunchProblem, MultipleShootingIsSparseAndHasNoVariableCap) {
-  Mission m = io::load_mission(case_path("kslv2-case1.yaml"));
+  io::MissionFile m = io::load_mission(case_path("kslv2-case1.yaml"));
   m.problem.transcription = design::Transcription::multiple_shooting;
   for (auto& ph : m.phases)
     if (ph.steering.kind == flight::SteeringKind::pitch_yaw) {
@@ -79,7 +79,7 @@ TEST(LaunchProblem, MultipleShootingIsSparseAndHasNoVariableCap) {
 }
 
 TEST(LaunchProblem, SingleShootingRefusesAGuessThatDoesNotFlyButMultipleShootingAcceptsIt) {
-  Mission m = io::load_mission(case_path("kslv2-case1.yaml"));
+  io::MissionFile m = io::load_mission(case_path("kslv2-case1.yaml"));
   m.phases[1].steering.pitch_rad = {30.0 * constants::deg};  // pitch-over to 30 deg: crashes
   m.problem.transcription = design::Transcription::single_shooting;
   EXPECT_THROW(design::LaunchProblem{m}, std::invalid_argument);
@@ -91,7 +91,7 @@ TEST(LaunchProblem, SingleShootingRefusesAGuessThatDoesNotFlyButMultipleShooting
 }
 
 TEST(LaunchProblem, NoThrustAtLiftOffIsAnInputError) {
-  Mission m = io::load_mission(case_path("kslv2-case1.yaml"));
+  io::MissionFile m = io::load_mission(case_path("kslv2-case1.yaml"));
   m.vehicle.payload_mass_kg = 400e3;  // T/W at lift-off about 0.5
   for (auto t : {design::Transcription::single_shooting, design::Transcription::multiple_shooting}) {
     m.problem.transcription = t;

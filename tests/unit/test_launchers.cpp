@@ -26,7 +26,7 @@ using namespace liftoff;
 namespace {
 std::string source(const std::string& rel) { return std::string(LIFTOFF_SOURCE_DIR) + "/" + rel; }
 
-Mission case1_with_payload(double payload_kg) {
+io::MissionFile case1_with_payload(double payload_kg) {
   std::ifstream f(source("cases/kslv2-case1.yaml"));
   std::stringstream t;
   t << f.rdbuf();
@@ -46,7 +46,7 @@ design::SolverOptions quiet() {
 // Independent reference for T/W at lift-off: Case I's stage 1 at sea level, by hand:
 // (v_ex mdot - A_e p0) / (m0 g0) = (2923 * 1017 - 3.6 * 101325) / (154406 * 9.80665).
 TEST(Diagnosis, LiftoffThrustToWeightByHand) {
-  const Mission m = io::load_mission(source("cases/kslv2-case1.yaml"));
+  const io::MissionFile m = io::load_mission(source("cases/kslv2-case1.yaml"));
   const auto f = flight::simulate(m, flight::nominal_inputs(m));
   const auto ig = design::ignition_thrust_to_weight(m, f);
   ASSERT_EQ(ig.size(), 3u);  // stage 1, 2, 3
@@ -58,7 +58,7 @@ TEST(Diagnosis, LiftoffThrustToWeightByHand) {
 
 // The first solve of Case I at 1,000 kg ends with a stage on a default bound: the diagnosis says so.
 TEST(Diagnosis, NamesTheBoundThatHoldsTheOptimum) {
-  const Mission m = case1_with_payload(1000);
+  const io::MissionFile m = case1_with_payload(1000);
   design::LaunchProblem p(m);
   const auto o = design::optimize(p, "ipopt", quiet());
   const auto d = design::diagnose(p, o, "ipopt", quiet(), false);
@@ -71,7 +71,7 @@ TEST(Diagnosis, NamesTheBoundThatHoldsTheOptimum) {
 
 // A vehicle that cannot lift off (stage-1 flow cut to a third): the diagnosis says it first.
 TEST(Diagnosis, VehicleThatCannotLiftOff) {
-  Mission m = io::load_mission(source("cases/kslv2-case1.yaml"));
+  io::MissionFile m = io::load_mission(source("cases/kslv2-case1.yaml"));
   m.vehicle.elements[0].engine.mass_flow_kg_s /= 3.0;
   const auto f = flight::simulate(m, flight::nominal_inputs(m));
   const auto ig = design::ignition_thrust_to_weight(m, f);
@@ -82,7 +82,7 @@ TEST(Diagnosis, VehicleThatCannotLiftOff) {
 // The best payload of Case I's vehicle as written: between the 3,000 kg it was sized for in the
 // paper's table and twice that (the Table 2 vehicle is heavier than the optimum).
 TEST(Diagnosis, BestPayloadOfTheWrittenVehicle) {
-  const Mission m = io::load_mission(source("cases/kslv2-case1.yaml"));
+  const io::MissionFile m = io::load_mission(source("cases/kslv2-case1.yaml"));
   std::string status;
   const auto p = design::best_payload_kg(m, "ipopt", quiet(), &status);
   ASSERT_TRUE(p.has_value()) << status;
@@ -92,7 +92,7 @@ TEST(Diagnosis, BestPayloadOfTheWrittenVehicle) {
 
 // Continuation: a mission that converges from the guess does not continue.
 TEST(Continuation, NotUsedWhenTheFirstSolveConverges) {
-  const Mission m = io::load_mission(source("cases/kslv2-case1.yaml"));
+  const io::MissionFile m = io::load_mission(source("cases/kslv2-case1.yaml"));
   const auto c = design::solve_with_continuation(m, "ipopt", quiet());
   EXPECT_FALSE(c.continued);
   EXPECT_TRUE(design::accepted(c.outcome.status)) << c.outcome.status;
@@ -104,7 +104,7 @@ class LauncherSolve : public ::testing::TestWithParam<const char*> {};
 // Two real launchers in both variants converge from the program's guess (all of them: the
 // `launchers` ctest configuration, tests/launchers/run_all.sh).
 TEST_P(LauncherSolve, ConvergesFromTheGuess) {
-  const Mission m = io::load_mission(source(std::string("cases/launchers/") + GetParam() + ".yaml"));
+  const io::MissionFile m = io::load_mission(source(std::string("cases/launchers/") + GetParam() + ".yaml"));
   design::LaunchProblem p(m);
   const auto o = design::optimize(p, "ipopt", quiet());
   EXPECT_TRUE(design::accepted(o.status)) << o.status << o.solve.message;
@@ -119,7 +119,7 @@ INSTANTIATE_TEST_SUITE_P(Launchers, LauncherSolve,
 TEST(Measure, DISABLED_Case1PayloadSweep) {
   std::printf("| payload [kg] | first solve | iterations | time [s] | continuation | final status | iterations (all steps) | time (all) [s] | lift-off mass [kg] | diagnosis |\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (double pl = 1000; pl <= 5000; pl += 250) {
-    const Mission m = case1_with_payload(pl);
+    const io::MissionFile m = case1_with_payload(pl);
     const auto t0 = std::chrono::steady_clock::now();
     const auto c = design::solve_with_continuation(m, "ipopt", quiet());
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -143,7 +143,7 @@ TEST(Measure, DISABLED_Case1PayloadSweep) {
 }
 
 TEST(Measure, DISABLED_Case1PerturbedStarts) {
-  const Mission m = io::load_mission(source("cases/kslv2-case1.yaml"));
+  const io::MissionFile m = io::load_mission(source("cases/kslv2-case1.yaml"));
   design::LaunchProblem base(m);
   const auto ref = design::optimize(base, "ipopt", quiet());
   const double m_ref = ref.flight.liftoff_mass_kg;

@@ -15,7 +15,7 @@ using namespace liftoff;
 namespace {
 std::string case_path(const char* name) { return std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + name; }
 
-design::OptimizationOutcome solve_ms(Mission m) {
+design::OptimizationOutcome solve_ms(io::MissionFile m) {
   m.problem.transcription = design::Transcription::multiple_shooting;
   design::LaunchProblem p(m);
   EXPECT_GT(p.num_segments(), 5);
@@ -42,13 +42,13 @@ TEST(MultipleShootingTest, CasesOneToThreeReachTheSingleShootingOptima) {
 }
 
 TEST(MultipleShootingTest, ConvergesFromAGuessThatCrashes) {
-  Mission m = io::load_mission(case_path("kslv2-case1.yaml"));
+  io::MissionFile m = io::load_mission(case_path("kslv2-case1.yaml"));
   m.phases[1].steering.pitch_rad = {30.0 * constants::deg};  // pitch-over to 30 deg: hits the ground
   expect_converged(solve_ms(m), 154406.0, "pitch-over at 30 deg");
 }
 
 TEST(MultipleShootingTest, TwentyNodesPerSteeredPhase) {
-  Mission m = io::load_mission(case_path("kslv2-case1.yaml"));
+  io::MissionFile m = io::load_mission(case_path("kslv2-case1.yaml"));
   for (auto& ph : m.phases)
     if (ph.steering.kind == flight::SteeringKind::pitch_yaw) {
       ph.steering.pitch_rad.assign(20, ph.steering.pitch_rad.back());
@@ -63,13 +63,13 @@ TEST(MultipleShootingTest, TwentyNodesPerSteeredPhase) {
 // Robustness survey (docs/validation.md), run on demand: --gtest_also_run_disabled_tests.
 // 20 perturbed Case I starts, masses x U(0.85, 1.15), angles +- 5 deg, in both transcriptions.
 TEST(MultipleShootingTest, DISABLED_PerturbedStartsSurvey) {
-  const Mission base = io::load_mission(case_path("kslv2-case1.yaml"));
+  const io::MissionFile base = io::load_mission(case_path("kslv2-case1.yaml"));
   for (auto t : {design::Transcription::single_shooting, design::Transcription::multiple_shooting}) {
     int refused = 0, converged = 0, at_optimum = 0;
     for (unsigned seed = 1; seed <= 20; ++seed) {
       std::mt19937 gen(seed);
       std::uniform_real_distribution<double> mass(0.85, 1.15), angle(-5.0, 5.0);
-      Mission m = base;
+      io::MissionFile m = base;
       m.problem.transcription = t;
       for (auto& e : m.vehicle.elements) e.structural_mass_kg *= mass(gen);
       for (auto& ph : m.phases) {

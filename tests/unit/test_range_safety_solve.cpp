@@ -19,7 +19,7 @@ std::string read(const std::string& name) {
   s << in.rdbuf();
   return s.str();
 }
-design::OptimizationOutcome solve(const Mission& m) {
+design::OptimizationOutcome solve(const io::MissionFile& m) {
   design::LaunchProblem p(m);
   design::SolverOptions so;
   so.verbose = false;
@@ -33,7 +33,7 @@ const design::ConstraintReport& row(const design::OptimizationOutcome& o, const 
 }  // namespace
 
 TEST(RangeSafetySolve, DropZonePolygonActiveAndLandKeepOutHolds) {
-  const Mission m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-case3-zones.yaml");
+  const io::MissionFile m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-case3-zones.yaml");
   const auto o = solve(m);
   ASSERT_TRUE(design::accepted(o.status)) << o.status;
   EXPECT_TRUE(o.reflown_constraints_hold);

@@ -28,7 +28,7 @@ design::SolverOptions quiet() {
   return so;
 }
 
-design::OptimizationOutcome solve(const Mission& m) {
+design::OptimizationOutcome solve(const io::MissionFile& m) {
   design::LaunchProblem p(m);
   return design::optimize(p, "ipopt", quiet());
 }
@@ -61,7 +61,7 @@ TEST(StagnationMonitor, StopsAWindowAfterTheLastProgress) {
 // A step so coarse that the adaptive re-flight misses the orbit is never "optimal" (the loader
 // refuses such steps; the mission is changed in memory).
 TEST(HonestStatus, CoarseStepIsAReflightFailure) {
-  Mission m = io::load_mission(case1());
+  io::MissionFile m = io::load_mission(case1());
   m.integration.max_step_atmosphere_s = 1000;
   m.integration.max_step_vacuum_s = 1000;
   const auto o = solve(m);
@@ -76,7 +76,7 @@ TEST(HonestStatus, CoarseStepIsAReflightFailure) {
 
 // Case I: optimal; its re-flight holds; no continuity defect among the prices.
 TEST(HonestStatus, CaseOneIsOptimalAndPricesNoDefects) {
-  const Mission m = io::load_mission(case1());
+  const io::MissionFile m = io::load_mission(case1());
   design::LaunchProblem p(m);
   const auto o = design::optimize(p, "ipopt", quiet());
   ASSERT_TRUE(design::accepted(o.status)) << o.status_reason;
@@ -92,13 +92,13 @@ TEST(HonestStatus, CaseOneIsOptimalAndPricesNoDefects) {
 // Warm start: Case I's optimum as the start of a 3,500 kg payload converges in fewer iterations
 // than the program's guess, with a finite objective at iteration 0 (the old IPOPT -13 NaN).
 TEST(WarmStart, HeavierPayloadFromCaseOneTakesFewerIterations) {
-  const Mission base = io::load_mission(case1());
+  const io::MissionFile base = io::load_mission(case1());
   design::LaunchProblem p(base);
   const auto o = design::optimize(p, "ipopt", quiet());
   ASSERT_TRUE(design::accepted(o.status));
   const nlohmann::json earlier = io::outcome_json(p, o);
 
-  Mission heavy = base;
+  io::MissionFile heavy = base;
   heavy.vehicle.payload_mass_kg = 3500;
   const auto cold = solve(heavy);
   const auto w = io::warm_started(heavy, earlier);
@@ -117,12 +117,12 @@ TEST(WarmStart, HeavierPayloadFromCaseOneTakesFewerIterations) {
 // +-5 deg, fixed seed. All accepted, at least 19 at the Case I optimum within 0.1 %.
 // Slow (20 solves): `ctest -C robust -L robust` (tests/CMakeLists.txt), time in docs/validation.md.
 TEST(RobustSurvey, DISABLED_TwentyPerturbedCaseOneStarts) {
-  const Mission base = io::load_mission(case1());
+  const io::MissionFile base = io::load_mission(case1());
   std::mt19937 gen(20261216u);
   std::uniform_real_distribution<double> mass(0.85, 1.15), angle(-5.0, 5.0);
   int accepted = 0, close = 0;
   for (int k = 0; k < 20; ++k) {
-    Mission m = base;
+    io::MissionFile m = base;
     design::fill_initial_steering(m);
     for (auto& e : m.vehicle.elements) e.structural_mass_kg *= mass(gen);
     for (auto& ph : m.phases) {
@@ -130,7 +130,7 @@ TEST(RobustSurvey, DISABLED_TwentyPerturbedCaseOneStarts) {
       for (double& a : ph.steering.yaw_rad) a += angle(gen) * constants::deg;
     }
     // The bounds stay those of the file (factors on the file's masses, not the perturbed ones).
-    Mission bounded = m;
+    io::MissionFile bounded = m;
     {
       design::OptimizationOutcome start;
       design::LaunchProblem cold(m);

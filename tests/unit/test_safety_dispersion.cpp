@@ -21,9 +21,9 @@ std::string source_dir() {
 
 // Case III's initial guess, dispersed in four parameters only (linear enough at these sigmas),
 // with the analytic impact model (fast).
-Mission test_mission() {
-  Mission m = io::load_mission(source_dir() + "/cases/kslv2-case3.yaml");
-  auto& d = m.safety.dispersions;
+io::MissionFile test_mission() {
+  io::MissionFile m = io::load_mission(source_dir() + "/cases/kslv2-case3.yaml");
+  auto& d = m.problem.safety.dispersions;
   d = safety::DispersionSpec{};
   d.impact_model = "analytic";
   d.mass_flow.sigma = 0.0;
@@ -46,14 +46,14 @@ std::pair<double, double> en_km(const safety::ImpactSample& s, double lat0_deg, 
 }
 
 TEST(SafetyDispersion, MeanAndCovarianceMatchTheLinearisedPropagation) {
-  const Mission m = test_mission();
+  const io::MissionFile m = test_mission();
   const auto nominal = flight::nominal_inputs(m);
-  const auto nom = safety::fly_dispersed(m, nominal, nullptr);
+  const auto nom = safety::fly_dispersed(m, m.problem.safety.dispersions, nominal, nullptr);
   ASSERT_FALSE(nom.empty());
   ASSERT_TRUE(nom[0].impacts);
   const std::size_t ne = m.vehicle.elements.size(), nev = nom.size();
   // Sensitivities by central differences of +-1 sigma in each active parameter (stage-1 object).
-  const auto& d = m.safety.dispersions;
+  const auto& d = m.problem.safety.dispersions;
   auto zero_draw = [&] {
     safety::Draw z;
     z.mass_flow.assign(ne, 0.0); z.exhaust_velocity.assign(ne, 0.0);
@@ -72,8 +72,8 @@ TEST(SafetyDispersion, MeanAndCovarianceMatchTheLinearisedPropagation) {
     safety::Draw p = zero_draw(), q = zero_draw();
     set(p, 1.0);
     set(q, -1.0);
-    const auto a = en_km(safety::fly_dispersed(m, nominal, &p)[0], lat0, lon0);
-    const auto b = en_km(safety::fly_dispersed(m, nominal, &q)[0], lat0, lon0);
+    const auto a = en_km(safety::fly_dispersed(m, m.problem.safety.dispersions, nominal, &p)[0], lat0, lon0);
+    const auto b = en_km(safety::fly_dispersed(m, m.problem.safety.dispersions, nominal, &q)[0], lat0, lon0);
     const double je = 0.5 * (a.first - b.first), jn = 0.5 * (a.second - b.second);
     cee += je * je; cen += je * jn; cnn += jn * jn;
     bias_e += 0.5 * (a.first + b.first);  // 0.5 f'' per unit-variance parameter (nominal at 0)
@@ -84,7 +84,7 @@ TEST(SafetyDispersion, MeanAndCovarianceMatchTheLinearisedPropagation) {
   o.samples = 1500;
   o.seed = 7;
   o.threads = 2;
-  const auto r = safety::run_dispersion(m, nominal, o);
+  const auto r = safety::run_dispersion(m, m.problem.safety, nominal, o);
   const auto& s1 = r.objects[0];
   ASSERT_EQ(s1.impacts, o.samples);
   double me = 0, mn = 0, see = 0, sen = 0, snn = 0;
@@ -125,19 +125,19 @@ TEST(SafetyDispersion, MeanAndCovarianceMatchTheLinearisedPropagation) {
 }
 
 TEST(SafetyDispersion, SameSeedSameOutputWhateverTheThreadCount) {
-  Mission m = io::load_mission(source_dir() + "/cases/kslv2-case3.yaml");  // default dispersions, auto model
+  io::MissionFile m = io::load_mission(source_dir() + "/cases/kslv2-case3.yaml");  // default dispersions, auto model
   const auto nominal = flight::nominal_inputs(m);
   safety::DispersionOptions o;
   o.samples = 24;
   o.seed = 42;
   o.threads = 1;
-  const auto a = safety::run_dispersion(m, nominal, o);
+  const auto a = safety::run_dispersion(m, m.problem.safety, nominal, o);
   o.threads = 2;
-  const auto b = safety::run_dispersion(m, nominal, o);
+  const auto b = safety::run_dispersion(m, m.problem.safety, nominal, o);
   EXPECT_EQ(io::dispersion_json(a, m, o).dump(), io::dispersion_json(b, m, o).dump());
   EXPECT_EQ(io::impacts_csv(a, m, nullptr), io::impacts_csv(b, m, nullptr));
   o.seed = 43;
-  const auto c = safety::run_dispersion(m, nominal, o);
+  const auto c = safety::run_dispersion(m, m.problem.safety, nominal, o);
   EXPECT_NE(io::impacts_csv(a, m, nullptr), io::impacts_csv(c, m, nullptr));  // the seed matters
 }
 

@@ -132,13 +132,13 @@ TEST(SafetyZones, GeoJsonAndLand) {
 TEST(SafetyZones, MissionKeysLoad) {
   const std::string dir = source_dir();
   if (!std::filesystem::exists(dir + "/third_party_data/node_modules/world-atlas/land-50m.json")) GTEST_SKIP();
-  const Mission m = io::load_mission(dir + "/cases/kslv2-case3-zones.yaml");
-  ASSERT_EQ(m.safety.drop_zones.size(), 2u);
-  EXPECT_EQ(m.safety.drop_zones[0].object, "stage1");
-  ASSERT_EQ(m.safety.keep_out.size(), 1u);
-  EXPECT_TRUE(m.safety.keep_out[0].land);
-  EXPECT_EQ(m.safety.keep_out[0].phases, (std::vector<int>{3, 4}));
-  EXPECT_TRUE(m.safety.dispersions_given);
+  const io::MissionFile m = io::load_mission(dir + "/cases/kslv2-case3-zones.yaml");
+  ASSERT_EQ(m.problem.safety.drop_zones.size(), 2u);
+  EXPECT_EQ(m.problem.safety.drop_zones[0].object, "stage1");
+  ASSERT_EQ(m.problem.safety.keep_out.size(), 1u);
+  EXPECT_TRUE(m.problem.safety.keep_out[0].land);
+  EXPECT_EQ(m.problem.safety.keep_out[0].phases, (std::vector<int>{3, 4}));
+  EXPECT_TRUE(m.problem.safety.dispersions_given);
 }
 
 TEST(SafetyZones, BadZoneKeysFailWithFileAndLine) {

@@ -16,10 +16,10 @@ namespace {
 
 using namespace liftoff;
 
-Mission case1() { return io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-case1.yaml"); }
+io::MissionFile case1() { return io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-case1.yaml"); }
 
 TEST(Sequential, IdealVelocityGainAndFairingBooking) {
-  const Mission m = case1();
+  const io::MissionFile m = case1();
   // Reference README section 1: 7725.76 - 383.76 = 7342 m/s.
   EXPECT_NEAR(sequential::ideal_velocity_gain_m_s(m), 7342.0, 0.5);
   const auto b = sequential::fairing_booking(m);
@@ -35,7 +35,7 @@ TEST(Sequential, IdealVelocityGainAndFairingBooking) {
 }
 
 TEST(Sequential, Case1EndsWithAStatusAndIsNotLighterThanSimultaneous) {
-  const Mission m = case1();
+  const io::MissionFile m = case1();
   sequential::SequentialOptions opt;
   opt.max_iterations = 30;
   const auto t0 = std::chrono::steady_clock::now();
@@ -86,12 +86,12 @@ namespace {
 
 using namespace liftoff;
 
-Mission test_vehicle(const char* file) {
+io::MissionFile test_vehicle(const char* file) {
   return io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/tests/staging/" + file);
 }
 
 TEST(Sequential, BoosterGroupsOfTheMissionFile) {
-  const Mission m = test_vehicle("solids-in-two-groups.yaml");
+  const io::MissionFile m = test_vehicle("solids-in-two-groups.yaml");
   const auto v = sequential::parallel_vehicle(m);
   ASSERT_EQ(v.stages.size(), 2u);
   ASSERT_EQ(v.boosters.size(), 2u);
@@ -111,7 +111,7 @@ TEST(Sequential, StagedBoosterVehicleIsWrittenPerUnit) {
   // (one group with a fairing: the two-group optimum with its fairing booking takes seconds; its brute-force
   // check is in test_parallel_staging.cpp)
   for (const char* file : {"core-four-liquid-strapons.yaml"}) {
-    Mission m = test_vehicle(file);
+    io::MissionFile m = test_vehicle(file);
     const auto r = sequential::loss_free_staging(m, 9300.0);
     ASSERT_EQ(r.boosters.size(), m.vehicle.elements.size() - r.serial.stages.size()) << file;
     sequential::apply_sizing(r, m);
@@ -133,7 +133,7 @@ TEST(Sequential, StagedBoosterVehicleIsWrittenPerUnit) {
 // H-IIA 202's solid boosters burn beside a hydrogen core at a lower exhaust velocity: the loss-free P_S drops
 // them, so they are held at the file's size (the flight needs their thrust) and the core and stage 2 are sized.
 TEST(Sequential, BoostersTheLossFreeOptimumDropsAreHeldAtTheFileSize) {
-  const Mission m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/launchers/h2a-202-min-mass.yaml");
+  const io::MissionFile m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/launchers/h2a-202-min-mass.yaml");
   const auto r = sequential::loss_free_staging(m, 9300.0);
   ASSERT_EQ(r.held_groups.size(), 1u);
   EXPECT_EQ(r.held_groups[0], "srb_a");
@@ -147,7 +147,7 @@ TEST(Sequential, BoostersTheLossFreeOptimumDropsAreHeldAtTheFileSize) {
 }
 
 TEST(Sequential, FailedTrajectoryStepNamesIterationStepAndCause) {
-  const Mission m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-case1.yaml");
+  const io::MissionFile m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-case1.yaml");
   sequential::SequentialOptions opt;
   opt.inner_max_iterations = 2;  // the trajectory step cannot finish
   opt.enlargements = 0;

@@ -16,7 +16,7 @@ TEST(SphereEarth, CaseOneOptimisesOnASphere) {
   std::ifstream in(path);
   std::stringstream text;
   text << "earth: {model: sphere}\n" << in.rdbuf();
-  const Mission m = io::parse_mission(text.str(), "case1-sphere.yaml");
+  const io::MissionFile m = io::parse_mission(text.str(), "case1-sphere.yaml");
   ASSERT_EQ(m.earth.flattening, 0.0);
   design::LaunchProblem p(m);
   design::SolverOptions so;

@@ -84,7 +84,7 @@ flight:
     until: burnout
     steps: 1860
 )", yaml_list(kC6Time_s), yaml_list(kC6Thrust_N));
-  Mission m = io::parse_mission(text, "c6.yaml");
+  io::MissionFile m = io::parse_mission(text, "c6.yaml");
   // The motor itself, below the loader's plausibility floors for launch vehicles.
   auto& el = m.vehicle.elements[0];
   const double impulse_Ns = curve_impulse_Ns();
@@ -133,7 +133,7 @@ TEST(ThrustProfile, JacobianMatchesCentralDifferences) {
   text.replace(text.find(from), from.size(),
                from + "      thrust_profile: {time_s: [0, 40, 90, 126], relative_thrust: [1.25, 0.95, 1.05, 0.6]}\n");
   for (auto t : {design::Transcription::single_shooting, design::Transcription::multiple_shooting}) {
-    Mission m = io::parse_mission(text, "case1-profiled.yaml");
+    io::MissionFile m = io::parse_mission(text, "case1-profiled.yaml");
     ASSERT_TRUE(m.vehicle.elements[0].thrust_profile.has_value());
     m.problem.transcription = t;
     design::LaunchProblem p(m);

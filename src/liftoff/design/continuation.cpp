@@ -22,7 +22,7 @@ std::string line_of(const ContinuationStep& s) {
 
 }  // namespace
 
-void start_from(Mission& m, const OptimizationOutcome& o, const Mission& reference) {
+void start_from(PosedMission& m, const OptimizationOutcome& o, const PosedMission& reference) {
   const auto& in = o.inputs;
   for (std::size_t e = 0; e < m.vehicle.elements.size() && e < in.structural_mass_kg.size(); ++e)
     m.vehicle.elements[e].structural_mass_kg = in.structural_mass_kg[e];
@@ -47,10 +47,10 @@ void start_from(Mission& m, const OptimizationOutcome& o, const Mission& referen
   m.problem.structural_mass_max_factor = std::max(hi, 1.0);
 }
 
-ContinuationOutcome solve_with_continuation(const Mission& mission, const std::string& solver, const SolverOptions& options,
+ContinuationOutcome solve_with_continuation(const PosedMission& mission, const std::string& solver, const SolverOptions& options,
                                             const ContinuationOptions& copts) {
   ContinuationOutcome c;
-  auto run = [&](const Mission& m, const std::string& what) {
+  auto run = [&](const PosedMission& m, const std::string& what) {
     c.problem = std::make_unique<LaunchProblem>(m);
     c.outcome = optimize(*c.problem, solver, options);
     c.steps.push_back(step_of(what, c.outcome));
@@ -79,7 +79,7 @@ ContinuationOutcome solve_with_continuation(const Mission& mission, const std::s
   }
   // 3-4. Sizing at P_max, then the payload stepped to the requested one.
   const double target = mission.vehicle.payload_mass_kg;
-  Mission m = mission;
+  PosedMission m = mission;
   start_from(m, fixed, mission);
   const int n = std::max(1, copts.payload_steps);
   for (int k = 0; k <= n; ++k) {

@@ -41,7 +41,7 @@ struct ContinuationOptions {
   bool enabled = true;
 };
 
-ContinuationOutcome solve_with_continuation(const Mission& mission, const std::string& solver, const SolverOptions& options,
+ContinuationOutcome solve_with_continuation(const PosedMission& mission, const std::string& solver, const SolverOptions& options,
                                             const ContinuationOptions& continuation = {});
 
 struct Diagnosis;
@@ -51,7 +51,7 @@ void add_continuation_findings(const ContinuationOutcome& continuation, Diagnosi
 
 // Writes an outcome's masses, angles and free durations into a mission as its new start; the
 // structural-mass bound factors are rescaled so that the bounds stay those of `reference`.
-void start_from(Mission& mission, const OptimizationOutcome& outcome, const Mission& reference);
+void start_from(PosedMission& mission, const OptimizationOutcome& outcome, const PosedMission& reference);
 
 }  // namespace liftoff::design
 

@@ -46,7 +46,7 @@ std::vector<BoundHold> bounds_holding(const LaunchProblem& problem, const Optimi
   Eigen::VectorXd lo, hi;
   problem.variable_bounds(lo, hi);
   const ProblemSpec defaults;
-  const ProblemSpec& spec = problem.mission().problem;
+  const ProblemSpec& spec = problem.spec();
   const auto& vars = problem.variables();
   for (std::size_t i = 0; i < vars.size() && i < std::size_t(o.solve.x.size()); ++i) {
     const double x = o.solve.x(i), span = hi(i) - lo(i);
@@ -98,9 +98,9 @@ std::vector<std::string> default_bound_warnings(const std::vector<BoundHold>& he
   return out;
 }
 
-std::optional<double> best_payload_kg(const Mission& mission, const std::string& solver, const SolverOptions& options,
+std::optional<double> best_payload_kg(const PosedMission& mission, const std::string& solver, const SolverOptions& options,
                                       std::string* status, OptimizationOutcome* outcome) {
-  Mission m = mission;
+  PosedMission m = mission;
   m.problem.objective = Objective::max_payload;
   m.problem.sized_elements.clear();
   try {
@@ -169,10 +169,10 @@ Diagnosis diagnose(const LaunchProblem& problem, const OptimizationOutcome& o, c
     d.findings.push_back(fmt::format("'{}' ends on its {} bound ({:.1f}){}: the optimum is held there, {}", b.variable, b.side, b.value,
                                      b.default_bound ? ", a default the file did not set" : "", b.key));
   }
-  if (solve_best_payload && m.problem.objective == Objective::min_liftoff_mass) {
+  if (solve_best_payload && problem.spec().objective == Objective::min_liftoff_mass) {
     SolverOptions quiet = options;
     quiet.verbose = false;
-    d.best_payload_kg = best_payload_kg(m, solver, quiet, &d.best_payload_status);
+    d.best_payload_kg = best_payload_kg(problem.posed(), solver, quiet, &d.best_payload_status);
     if (d.best_payload_kg)
       d.findings.insert(d.findings.begin(),
                         fmt::format("the vehicle as written carries at most {:.0f} kg to this orbit (requested {:.0f} kg){}", *d.best_payload_kg,

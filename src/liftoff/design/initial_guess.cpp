@@ -121,7 +121,7 @@ std::optional<double> bisect(const std::function<double(double)>& f, double lo, 
   return 0.5 * (lo + hi);
 }
 
-double target_altitude(const Mission& m) {
+double target_altitude(const PosedMission& m) {
   const auto& o = m.problem.orbit;
   if (o.altitude_m) return *o.altitude_m;
   if (o.perigee_altitude_m) return *o.perigee_altitude_m;
@@ -131,7 +131,7 @@ double target_altitude(const Mission& m) {
 
 }  // namespace
 
-LaunchAzimuth launch_azimuth(const Mission& m) {
+LaunchAzimuth launch_azimuth(const PosedMission& m) {
   const auto& o = m.problem.orbit;
   if (!o.inclination_rad) return {kPi / 2, kPi / 2};
   const double lat = m.launch_site.latitude_rad;
@@ -146,7 +146,7 @@ LaunchAzimuth launch_azimuth(const Mission& m) {
   return {wrap(a_inertial), wrap(a_rel)};
 }
 
-FirstGuess fill_initial_steering(Mission& m) {
+FirstGuess fill_initial_steering(PosedMission& m) {
   FirstGuess g;
   const Plan pl = plan_of(m);
   for (const auto& o : pl.open)

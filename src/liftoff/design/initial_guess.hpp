@@ -3,9 +3,7 @@
 // only the number of steering nodes (`{nodes: n}`). The rule is documented in docs/first-guess.md.
 #include <string>
 
-namespace liftoff {
-struct Mission;
-}
+#include "liftoff/design/posed_mission.hpp"
 
 namespace liftoff::design {
 
@@ -16,7 +14,7 @@ struct LaunchAzimuth {
 
 // Azimuth for a target inclination from the launch latitude: sin A = cos i / cos(lat),
 // corrected for the Earth's rotation with the circular speed at the target altitude.
-LaunchAzimuth launch_azimuth(const Mission& mission);
+LaunchAzimuth launch_azimuth(const PosedMission& mission);
 
 // What the guess chose (for the log and the diagnosis).
 struct FirstGuess {
@@ -45,6 +43,6 @@ inline constexpr double kTurnEndFlightPathAimsDeg[] = {30.0, 25.0, 20.0, 15.0, 1
 //     time from the hand-over to the end of the flight, along the inertial azimuth; theta_0 is
 //     found by bisection so that the guessed flight ends at the target altitude.
 // Either search falls back to the fixed rule (87 deg; 25 deg -> 0) when it cannot bracket.
-FirstGuess fill_initial_steering(Mission& mission);
+FirstGuess fill_initial_steering(PosedMission& mission);
 
 }  // namespace liftoff::design

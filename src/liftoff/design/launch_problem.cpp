@@ -25,8 +25,8 @@ T seeded(double value, int n, int i) {
 
 }  // namespace
 
-LaunchProblem::LaunchProblem(const Mission& m) : mission_(m) {
-  const ProblemSpec& spec = m.problem;
+LaunchProblem::LaunchProblem(const Mission& m, const ProblemSpec& problem) : mission_(m), problem_(problem) {
+  const ProblemSpec& spec = problem_;
   const auto nominal = flight::nominal_inputs(m);
   // Freeze the RK4 step counts at the initial guess: the flight stays a smooth function of
   // the variables and every evaluation has the same samples (constraint rows).
@@ -179,8 +179,8 @@ LaunchProblem::LaunchProblem(const Mission& m) : mission_(m) {
     }
   // Polygon drop zones (signed distance of the IIP at separation, >= 0 inside) and keep-out zones
   // for the IIP at every sample of the chosen phases (docs/range-safety.md).
-  for (std::size_t z = 0; z < m.safety.drop_zones.size(); ++z) {
-    const auto& dz = m.safety.drop_zones[z];
+  for (std::size_t z = 0; z < problem_.safety.drop_zones.size(); ++z) {
+    const auto& dz = problem_.safety.drop_zones[z];
     int ev = -1;
     for (std::size_t k = 0; k < first.events.size(); ++k)
       if (first.events[k].object == dz.object) ev = int(k);
@@ -188,8 +188,8 @@ LaunchProblem::LaunchProblem(const Mission& m) : mission_(m) {
     cons_.push_back({ConstraintKind::iip_zone, ev, kDeg, 0.0, kInf, fmt::format("IIP inside the drop zone of {} [rad]", dz.object), "",
                      int(z)});
   }
-  for (std::size_t z = 0; z < m.safety.keep_out.size(); ++z) {
-    const auto& k = m.safety.keep_out[z];
+  for (std::size_t z = 0; z < problem_.safety.keep_out.size(); ++z) {
+    const auto& k = problem_.safety.keep_out[z];
     const std::string group = fmt::format("IIP outside keep-out '{}' [rad]", k.zone.name);
     for (std::size_t i = 0; i < first.samples.size(); ++i)
       if (safety::applies_to(k, first.samples[i].phase))
@@ -323,12 +323,12 @@ void LaunchProblem::evaluate(const flight::FlightResult<T>& fr, const flight::Fl
       }
       case ConstraintKind::iip_zone: {
         const auto& p = iip(c.index);
-        val = p ? safety::zone_margin_rad(*p, m.safety.drop_zones[c.component].zone) : T(safety::kNoImpactZoneMargin_rad);
+        val = p ? safety::zone_margin_rad(*p, problem_.safety.drop_zones[c.component].zone) : T(safety::kNoImpactZoneMargin_rad);
         break;
       }
       case ConstraintKind::iip_keep_out: {
         const auto& s = fr.samples.at(c.index);
-        val = safety::corridor_margin_rad(s.r_eci, s.v_eci, s.time_s, m.safety.keep_out[c.component], m.earth);
+        val = safety::corridor_margin_rad(s.r_eci, s.v_eci, s.time_s, problem_.safety.keep_out[c.component], m.earth);
         break;
       }
       case ConstraintKind::propellant_remaining: {
@@ -355,7 +355,7 @@ void LaunchProblem::evaluate(const flight::FlightResult<T>& fr, const flight::Fl
     }
     g[i] = val / c.scale;
   }
-  switch (m.problem.objective) {
+  switch (problem_.objective) {
     case Objective::min_liftoff_mass: objective = fr.liftoff_mass_kg / objective_scale_; break;
     case Objective::max_payload: objective = -in.payload_mass_kg / objective_scale_; break;
     case Objective::max_final_mass: objective = -fr.final.mass_kg / objective_scale_; break;
@@ -456,7 +456,7 @@ void LaunchProblem::build_segments(const flight::FlightInputs<double>& nominal) 
     const int steps = ph.steps;
     int n = ph.steering.kind == flight::SteeringKind::pitch_yaw
                 ? int(ph.steering.pitch_rad.size())
-                : std::max(1, int(std::ceil(durations[p] / m.problem.segment_max_s - 1e-9)));
+                : std::max(1, int(std::ceil(durations[p] / problem_.segment_max_s - 1e-9)));
     n = std::min(n, steps);
     for (int i = 0; i < n; ++i) {
       const int first = ph.steering.kind == flight::SteeringKind::pitch_yaw ? i * steps / n
@@ -480,7 +480,7 @@ void LaunchProblem::build_segments(const flight::FlightInputs<double>& nominal) 
       const auto& r0 = guess.initial.r_eci;
       starts_[0] << r0, guess.initial.v_eci;
     }
-    fill_unreached_starts(m, start_times, t, reached - 1, starts_);
+    fill_unreached_starts(m, problem_.orbit, start_times, t, reached - 1, starts_);
   }
   // Variables: 6 per segment start after the first.
   first_state_var_ = int(vars_.size());

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "liftoff/design/nlp.hpp"
+#include "liftoff/design/posed_mission.hpp"
 #include "liftoff/design/segment_guess.hpp"
 #include "liftoff/flight/flight_inputs.hpp"
 #include "liftoff/flight/records.hpp"
@@ -50,7 +51,8 @@ struct Constraint {
 
 class LaunchProblem : public NlpProblem {
  public:
-  explicit LaunchProblem(const Mission& mission);
+  LaunchProblem(const Mission& mission, const ProblemSpec& problem);
+  explicit LaunchProblem(const PosedMission& mission) : LaunchProblem(mission, mission.problem) {}
 
   int num_variables() const override { return static_cast<int>(vars_.size()); }
   int num_constraints() const override { return static_cast<int>(cons_.size()); }
@@ -68,6 +70,8 @@ class LaunchProblem : public NlpProblem {
   const std::vector<Variable>& variables() const { return vars_; }
   const std::vector<Constraint>& constraint_list() const { return cons_; }
   const Mission& mission() const { return mission_; }
+  const ProblemSpec& spec() const { return problem_; }
+  PosedMission posed() const { return {mission_, problem_}; }
   void set_initial_point(const Eigen::VectorXd& x) { x0_ = x; }
 
   flight::FlightInputs<double> inputs_at(const Eigen::VectorXd& x) const;
@@ -95,6 +99,7 @@ class LaunchProblem : public NlpProblem {
   int column_of_slot(int q, int segment) const;
 
   Mission mission_;
+  ProblemSpec problem_;
   std::vector<Variable> vars_;
   std::vector<Constraint> cons_;
   Eigen::VectorXd x0_;

@@ -52,7 +52,7 @@ OptimizationOutcome optimize(LaunchProblem& problem, const std::string& solver, 
   OptimizationOutcome out;
   const auto t0 = std::chrono::steady_clock::now();
   SolverOptions so = options;
-  for (const auto& kv : problem.mission().problem.ipopt_options) so.ipopt_options.insert(kv);  // optimize.ipopt
+  for (const auto& kv : problem.spec().ipopt_options) so.ipopt_options.insert(kv);  // optimize.ipopt
   out.solve = solve(problem, solver, so);
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const Mission& m = problem.mission();
@@ -80,7 +80,7 @@ OptimizationOutcome optimize(LaunchProblem& problem, const std::string& solver, 
   std::map<std::string, std::size_t> group_row;
   for (std::size_t i = 0; i < cons.size(); ++i) {
     const Constraint& c = cons[i];
-    const double tol = tolerance_of(c, m.problem.orbit);
+    const double tol = tolerance_of(c, problem.spec().orbit);
     const bool ok = std::isfinite(values[i]) && within(values[i], c.lower, c.upper, tol);
     if (c.group.empty() || c.group == "orbit") {
       out.constraints.push_back({c.name, values[i], c.lower, c.upper, ok, NAN, false});
@@ -123,7 +123,7 @@ OptimizationOutcome optimize(LaunchProblem& problem, const std::string& solver, 
       // (the re-flight's attitude step is in engineering_checks).
       if (c.kind == ConstraintKind::gravity_turn_alignment) v = values[i];
       if (c.kind == ConstraintKind::iip_keep_out) {  // the smallest margin over the dense samples
-        const auto& k = m.safety.keep_out[c.component];
+        const auto& k = problem.spec().safety.keep_out[c.component];
         v = std::numeric_limits<double>::infinity();
         for (const auto& s : out.reflown.samples)
           if (safety::applies_to(k, s.phase)) v = std::min(v, safety::corridor_margin_rad(s.r_eci, s.v_eci, s.time_s, k, m.earth));
@@ -134,7 +134,7 @@ OptimizationOutcome optimize(LaunchProblem& problem, const std::string& solver, 
       auto& r = out.constraints[row++];
       r.reflown_value = v;
       // Path maxima between the optimizer's nodes may exceed the bound slightly: 0.5 % is allowed.
-      const double tol = grouped && std::isfinite(c.upper) ? 5e-3 * c.upper : tolerance_of(c, m.problem.orbit);
+      const double tol = grouped && std::isfinite(c.upper) ? 5e-3 * c.upper : tolerance_of(c, problem.spec().orbit);
       r.reflown_satisfied = within(v, c.lower, c.upper, tol);
     }
   }

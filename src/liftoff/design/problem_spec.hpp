@@ -1,12 +1,16 @@
 #pragma once
 // What the optimizer is asked (paper problem P_I, eqs. 21-28), as declared in the
-// mission file. The NLP itself is built from this by design/problem.
+// mission file, with its range-safety part. The NLP itself is built from this by
+// design/launch_problem; design/posed_mission pairs it with the Mission it is about.
 #include <cmath>
 #include <limits>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "liftoff/outputs/engineering_checks.hpp"
+#include "liftoff/safety/safety_spec.hpp"
 
 namespace liftoff::design {
 
@@ -88,6 +92,12 @@ struct ProblemSpec {
   std::string solver = "ipopt";
   int max_iterations = 300;
   double tolerance = 1e-7;
+  safety::SafetySpec safety;  // drop-zone polygons, IIP keep-out zones, dispersions (io/zones_file)
+
+  // The path limits the file declares, for the engineering checks of a flight.
+  outputs::DeclaredLimits declared_limits() const {
+    return {max_dynamic_pressure_Pa, max_q_alpha_Pa_rad, max_axial_acceleration_m_s2};
+  }
 };
 
 }  // namespace liftoff::design

@@ -7,12 +7,11 @@
 
 namespace liftoff::design {
 
-void fill_unreached_starts(const Mission& m, const std::vector<double>& times, double t_f, int anchor,
+void fill_unreached_starts(const Mission& m, const OrbitTarget& o, const std::vector<double>& times, double t_f, int anchor,
                            std::vector<StartState>& starts) {
   const Eigen::Vector3d r_a = starts[anchor].head<3>(), v_a = starts[anchor].tail<3>();
   const double t_a = times[anchor];
   const double gm = m.earth.gm_m3_s2, re = m.earth.equatorial_radius_m;
-  const OrbitTarget& o = m.problem.orbit;
   double radius_t = r_a.norm() + 200e3;
   if (o.altitude_m) radius_t = re + *o.altitude_m;
   else if (o.perigee_altitude_m) radius_t = re + *o.perigee_altitude_m;

@@ -13,6 +13,8 @@
 
 #include <vector>
 
+#include "liftoff/design/problem_spec.hpp"
+
 namespace liftoff {
 struct Mission;
 }
@@ -22,7 +24,7 @@ namespace liftoff::design {
 using StartState = Eigen::Matrix<double, 6, 1>;  // r_eci [m], v_eci [m/s]
 
 // Fills starts[reached..] given starts[anchor] (anchor < reached) and the segment start times.
-void fill_unreached_starts(const Mission& mission, const std::vector<double>& start_times_s, double final_time_s,
+void fill_unreached_starts(const Mission& mission, const OrbitTarget& orbit, const std::vector<double>& start_times_s, double final_time_s,
                            int anchor, std::vector<StartState>& starts);
 
 }  // namespace liftoff::design

@@ -14,8 +14,8 @@ nlohmann::json spread_json(const safety::Spread& s, double unit) {
   return {{"distribution", "normal"}, {"mean", s.mean / unit}, {"sigma", s.sigma / unit}};
 }
 
-const safety::Zone* zone_of(const Mission& m, const std::string& object) {
-  for (const auto& dz : m.safety.drop_zones)
+const safety::Zone* zone_of(const MissionFile& m, const std::string& object) {
+  for (const auto& dz : m.problem.safety.drop_zones)
     if (dz.object == object) return &dz.zone;
   return nullptr;
 }
@@ -27,8 +27,8 @@ nlohmann::json point_json(const safety::ImpactSample& s) {
 
 }  // namespace
 
-nlohmann::json dispersion_json(const safety::DispersionResult& r, const Mission& m, const safety::DispersionOptions& o) {
-  const auto& d = m.safety.dispersions;
+nlohmann::json dispersion_json(const safety::DispersionResult& r, const MissionFile& m, const safety::DispersionOptions& o) {
+  const auto& d = m.problem.safety.dispersions;
   nlohmann::json j;
   j["mission"] = m.name;
   j["samples"] = o.samples;
@@ -44,10 +44,10 @@ nlohmann::json dispersion_json(const safety::DispersionResult& r, const Mission&
                       {"yaw_bias_deg", spread_json(d.yaw_bias_rad, kDeg)},
                       {"density_percent", spread_json(d.density, 0.01)},
                       {"impact_model", d.impact_model},
-                      {"from_mission_file", m.safety.dispersions_given}};
+                      {"from_mission_file", m.problem.safety.dispersions_given}};
   // Keep-out zones for the maps (land is drawn by the coastlines: named, not outlined).
   j["keep_out"] = nlohmann::json::array();
-  for (const auto& k : m.safety.keep_out) {
+  for (const auto& k : m.problem.safety.keep_out) {
     nlohmann::json rings = nlohmann::json::array();
     if (!k.land)
       for (const auto& p : k.zone.polygons) {
@@ -97,7 +97,7 @@ nlohmann::json dispersion_json(const safety::DispersionResult& r, const Mission&
   return j;
 }
 
-std::string impacts_csv(const safety::DispersionResult& r, const Mission& m, const safety::Zone*) {
+std::string impacts_csv(const safety::DispersionResult& r, const MissionFile& m, const safety::Zone*) {
   std::string out = "sample,object,impacts,latitude_deg,longitude_deg,impact_time_s,in_zone,on_land\n";
   if (r.objects.empty()) return out;
   const std::size_t n = r.objects.front().samples.size();

@@ -5,12 +5,12 @@
 
 #include <string>
 
-#include "liftoff/mission/mission.hpp"
+#include "liftoff/io/mission_file.hpp"
 #include "liftoff/safety/dispersion.hpp"
 
 namespace liftoff::io {
 
-nlohmann::json dispersion_json(const safety::DispersionResult& r, const Mission& m, const safety::DispersionOptions& o);
-std::string impacts_csv(const safety::DispersionResult& r, const Mission& m, const safety::Zone* land);
+nlohmann::json dispersion_json(const safety::DispersionResult& r, const MissionFile& m, const safety::DispersionOptions& o);
+std::string impacts_csv(const safety::DispersionResult& r, const MissionFile& m, const safety::Zone* land);
 
 }  // namespace liftoff::io

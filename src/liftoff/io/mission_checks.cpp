@@ -98,7 +98,7 @@ void check_separations(const YamlReader& rd, const YAML::Node& root, const Missi
 }
 
 // Each impact bound needs its object dropped at some event (the IIP is taken there).
-void check_impacts(const YamlReader& rd, const YAML::Node& root, const Mission& m) {
+void check_impacts(const YamlReader& rd, const YAML::Node& root, const MissionFile& m) {
   const auto& impacts = m.problem.impacts;
   for (std::size_t k = 0; k < impacts.size(); ++k) {
     bool dropped = false;
@@ -144,7 +144,7 @@ void check_separation_order(const YamlReader& rd, const YAML::Node& root, const 
   check_separations(rd, root, m);
 }
 
-void check_mission(const YamlReader& rd, const YAML::Node& root, const Mission& m) {
+void check_mission(const YamlReader& rd, const YAML::Node& root, const MissionFile& m) {
   check_burns(rd, root, m);
   check_impacts(rd, root, m);
   check_step_budget(rd, root, m);

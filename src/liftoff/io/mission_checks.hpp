@@ -6,7 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "liftoff/io/yaml_reader.hpp"
-#include "liftoff/mission/mission.hpp"
+#include "liftoff/io/mission_file.hpp"
 
 namespace liftoff::io {
 
@@ -14,6 +14,6 @@ namespace liftoff::io {
 // The order of separations (serial stages leave from the bottom), checked first.
 void check_separation_order(const YamlReader& rd, const YAML::Node& root, const Mission& m);
 // The rest, once the optimize section is parsed.
-void check_mission(const YamlReader& rd, const YAML::Node& root, const Mission& m);
+void check_mission(const YamlReader& rd, const YAML::Node& root, const MissionFile& m);
 
 }  // namespace liftoff::io

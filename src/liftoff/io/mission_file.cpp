@@ -495,7 +495,7 @@ void parse_orbit(const YamlReader& rd, const YAML::Node& n, design::OrbitTarget&
     rd.fail(n["raan_deg"], path + ".raan_deg", "is undefined for an equatorial orbit");
 }
 
-void parse_optimize(const YamlReader& rd, const YAML::Node& n, Mission& m) {
+void parse_optimize(const YamlReader& rd, const YAML::Node& n, MissionFile& m) {
   if (!n) return;
   const std::string path = "optimize";
   rd.check_keys(n, path, {"objective", "size", "structural_mass_factor", "solver", "max_iterations",
@@ -570,7 +570,7 @@ void parse_optimize(const YamlReader& rd, const YAML::Node& n, Mission& m) {
 
 }  // namespace
 
-Mission parse_mission(const std::string& text, const std::string& file) {
+MissionFile parse_mission(const std::string& text, const std::string& file) {
   YamlReader rd(file);
   if (text.size() > limits::max_file_bytes)
     throw InputError(fmt::format("{}: the file is {} bytes; a mission file may have at most {}", file, text.size(), limits::max_file_bytes));
@@ -586,7 +586,7 @@ Mission parse_mission(const std::string& text, const std::string& file) {
     rd.fail(root, "(top level)", "the mission file must be a mapping of keys (name, launch_site, vehicle, flight, ...)");
   if (!root.IsMap()) throw InputError(fmt::format("{}: the mission file must be a mapping of keys (name, launch_site, vehicle, flight, ...)", file));
   rd.check_keys(root, "", {"name", "earth", "atmosphere", "launch_site", "vehicle", "flight", "integration", "optimize", "dispersions"});
-  Mission m;
+  MissionFile m;
   m.source_file = file;
   m.source_sha256 = sha256_hex(text);
   m.name = rd.has(root, "name") ? rd.string(root, "", "name") : file;
@@ -627,7 +627,7 @@ Mission parse_mission(const std::string& text, const std::string& file) {
   return m;
 }
 
-Mission load_mission(const std::string& path) {
+MissionFile load_mission(const std::string& path) {
   // Only a regular file of modest size: a device (/dev/zero) or a pipe could be read forever.
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0)

@@ -3,12 +3,17 @@
 #include <string>
 
 #include "liftoff/io/yaml_reader.hpp"
-#include "liftoff/mission/mission.hpp"
+#include "liftoff/design/posed_mission.hpp"
 
 namespace liftoff::io {
 
+// What a mission file declares: the Mission that flies, and the problem posed on it (the
+// optimize section and the range-safety keys, in `problem`; `problem.present` is false
+// without an optimize section).
+using MissionFile = design::PosedMission;
+
 // Reads and validates a mission file; throws InputError naming file, key, line and reason.
-Mission load_mission(const std::string& path);
-Mission parse_mission(const std::string& yaml_text, const std::string& file_name);
+MissionFile load_mission(const std::string& path);
+MissionFile parse_mission(const std::string& yaml_text, const std::string& file_name);
 
 }  // namespace liftoff::io

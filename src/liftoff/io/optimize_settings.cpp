@@ -18,7 +18,7 @@ std::pair<double, double> range(const YamlReader& rd, const YAML::Node& n, const
 
 }  // namespace
 
-void parse_optimize_settings(const YamlReader& rd, const YAML::Node& n, Mission& m) {
+void parse_optimize_settings(const YamlReader& rd, const YAML::Node& n, MissionFile& m) {
   const std::string path = "optimize";
   design::ProblemSpec& p = m.problem;
   if (rd.has(n, "transcription")) {

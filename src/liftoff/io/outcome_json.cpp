@@ -31,8 +31,8 @@ nlohmann::json outcome_json(const design::LaunchProblem& problem, const design::
   nlohmann::json j = flight_json(o.flight, m, o.inputs);
   j["status"] = o.status;
   j["status_reason"] = o.status_reason;
-  j["objective"] = m.problem.objective == design::Objective::min_liftoff_mass ? "min_liftoff_mass"
-                   : m.problem.objective == design::Objective::max_payload ? "max_payload" : "max_final_mass";
+  j["objective"] = problem.spec().objective == design::Objective::min_liftoff_mass ? "min_liftoff_mass"
+                   : problem.spec().objective == design::Objective::max_payload ? "max_payload" : "max_final_mass";
   auto unit = [](const std::string& name, double v) -> nlohmann::json {
     if (!std::isfinite(v)) return nullptr;
     return name.find("[rad]") != std::string::npos ? v / kDeg : v;

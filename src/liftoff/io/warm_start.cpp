@@ -18,7 +18,7 @@ using design::OptimizationOutcome;
 using design::VariableKind;
 using design::start_from;
 
-WarmStart warm_started(const Mission& mission, const nlohmann::json& result, const std::string& source) {
+WarmStart warm_started(const MissionFile& mission, const nlohmann::json& result, const std::string& source) {
   if (!result.is_object() || !result.contains("variables") || !result["variables"].is_array())
     throw io::InputError(fmt::format("{}: variables: missing (not a result.json of liftoff optimize)", source));
   std::map<std::string, double> value_of;  // display units: kg, s, deg
@@ -47,7 +47,7 @@ WarmStart warm_started(const Mission& mission, const nlohmann::json& result, con
   return w;
 }
 
-WarmStart warm_started_from_dir(const Mission& mission, const std::string& dir) {
+WarmStart warm_started_from_dir(const MissionFile& mission, const std::string& dir) {
   const std::string file = dir + "/result.json";
   std::ifstream in(file);
   if (!in) throw io::InputError(fmt::format("{}: cannot be read (--initial-guess wants a result directory of liftoff optimize)", file));

@@ -10,20 +10,20 @@
 
 #include <string>
 
-#include "liftoff/mission/mission.hpp"
+#include "liftoff/io/mission_file.hpp"
 
 namespace liftoff::io {
 
 struct WarmStart {
-  Mission mission;       // the mission with the earlier result as its start
+  MissionFile mission;   // the mission with the earlier result as its start
   int mapped = 0;        // variables taken from the result
   int kept = 0;          // variables that kept the program's guess (not in the result)
 };
 
 // `result` is a result.json (liftoff optimize). Throws io::InputError if it has no variables.
-WarmStart warm_started(const Mission& mission, const nlohmann::json& result, const std::string& source = "result.json");
+WarmStart warm_started(const MissionFile& mission, const nlohmann::json& result, const std::string& source = "result.json");
 
 // DIR/result.json read and applied; io::InputError naming the file when it is missing or not JSON.
-WarmStart warm_started_from_dir(const Mission& mission, const std::string& dir);
+WarmStart warm_started_from_dir(const MissionFile& mission, const std::string& dir);
 
 }  // namespace liftoff::io

@@ -256,8 +256,8 @@ const safety::Zone& land_zone(const std::string& path, const std::string& start)
   return cache.emplace(file, std::move(z)).first->second;
 }
 
-void parse_safety(const YamlReader& rd, const YAML::Node& root, Mission& m) {
-  safety::SafetySpec& s = m.safety;
+void parse_safety(const YamlReader& rd, const YAML::Node& root, MissionFile& m) {
+  safety::SafetySpec& s = m.problem.safety;
   const YAML::Node opt = root["optimize"];
   if (opt && opt.IsMap() && opt["impact_points"] && opt["impact_points"].IsSequence()) {
     const YAML::Node ips = opt["impact_points"];

@@ -6,14 +6,14 @@
 #include <string>
 
 #include "liftoff/io/yaml_reader.hpp"
-#include "liftoff/mission/mission.hpp"
+#include "liftoff/io/mission_file.hpp"
 #include "liftoff/safety/zones.hpp"
 
 namespace liftoff::io {
 
-// Reads the range-safety keys of a parsed mission root into m.safety (the phases and vehicle
+// Reads the range-safety keys of a parsed mission root into m.problem.safety (the phases and vehicle
 // must already be parsed). Throws InputError naming file, key, line and reason.
-void parse_safety(const YamlReader& rd, const YAML::Node& root, Mission& m);
+void parse_safety(const YamlReader& rd, const YAML::Node& root, MissionFile& m);
 
 // A GeoJSON file (Polygon, MultiPolygon, Feature or FeatureCollection of them) as one zone.
 safety::Zone load_geojson_zone(const std::string& path);

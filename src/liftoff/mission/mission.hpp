@@ -1,14 +1,13 @@
 #pragma once
 // A mission: where and what flies, and in which order. Built by the mission-file
-// loader (io/mission_file) or directly from C++/Python.
+// loader (io/mission_file) or directly from C++/Python. What the optimiser is asked about it
+// (objective, target, limits, range safety) is not here: design::PosedMission adds it.
 #include <string>
 #include <vector>
 
 #include "liftoff/atmosphere/atmosphere.hpp"
-#include "liftoff/design/problem_spec.hpp"
 #include "liftoff/earth/earth_model.hpp"
 #include "liftoff/mission/phase.hpp"
-#include "liftoff/safety/safety_spec.hpp"
 #include "liftoff/vehicle/vehicle.hpp"
 
 namespace liftoff {
@@ -35,8 +34,6 @@ struct Mission {
   vehicle::Vehicle vehicle;
   std::vector<flight::Phase> phases;
   IntegrationSettings integration;
-  design::ProblemSpec problem;  // what to optimise (empty when only simulated)
-  safety::SafetySpec safety;    // drop-zone polygons, IIP keep-out zones, dispersions (io/zones_file)
 };
 
 }  // namespace liftoff

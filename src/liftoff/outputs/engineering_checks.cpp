@@ -49,11 +49,11 @@ double attitude_angle_rad(double p1, double y1, double p2, double y2) {
   return 2.0 * std::asin(std::min(1.0, 0.5 * chord));
 }
 
-std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<double>& f, const Mission& m) {
+std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<double>& f, const Mission& m,
+                                                 const DeclaredLimits& spec) {
   std::vector<EngineeringCheck> out;
   const auto& samples = f.samples;
   if (samples.empty()) return out;
-  const auto& spec = m.problem;
 
   // Thrust-to-weight at lift-off and at the ignition of every element that starts burning later.
   std::vector<bool> lit(m.vehicle.elements.size(), false);

@@ -27,7 +27,15 @@ struct EngineeringCheck {
   std::string basis;       // where the range comes from (mission limit, a source, our screening value)
 };
 
-std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<double>& flight, const Mission& mission);
+// The path limits a mission file declares (optimize:); a check uses them as its range when set.
+struct DeclaredLimits {
+  std::optional<double> max_dynamic_pressure_Pa;      // [Pa]
+  std::optional<double> max_q_alpha_Pa_rad;           // [Pa rad]
+  std::optional<double> max_axial_acceleration_m_s2;  // [m/s^2]
+};
+
+std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<double>& flight, const Mission& mission,
+                                                 const DeclaredLimits& limits);
 
 // Angle between the thrust directions of two attitudes (pitch above the local horizon, yaw from
 // north) at the same place [rad]; exact for any yaw when either pitch is vertical.

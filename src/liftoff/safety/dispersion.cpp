@@ -89,7 +89,7 @@ struct Worker {
 };
 
 // Flies one dispersed flight and returns one impact sample per event (flight order).
-std::vector<ImpactSample> fly(Worker& w, const Mission& base, const flight::FlightInputs<double>& nominal,
+std::vector<ImpactSample> fly(Worker& w, const Mission& base, const DispersionSpec& spec, const flight::FlightInputs<double>& nominal,
                               const Draw* d, std::size_t events, const std::vector<bool>& numerical, bool& failed) {
   Mission& m = w.mission;
   flight::FlightInputs<double> in = nominal;
@@ -124,8 +124,8 @@ std::vector<ImpactSample> fly(Worker& w, const Mission& base, const flight::Flig
     Vec3d v = ev.state.v_eci;
     double dv = 0.0;
     if (d) dv = d->separation_delta_v_m_s[k];
-    else dv = base.safety.dispersions.separation_delta_v_m_s.kind == Spread::Kind::normal
-                  ? base.safety.dispersions.separation_delta_v_m_s.mean : 0.5 * (base.safety.dispersions.separation_delta_v_m_s.lower + base.safety.dispersions.separation_delta_v_m_s.upper);
+    else dv = spec.separation_delta_v_m_s.kind == Spread::Kind::normal
+                  ? spec.separation_delta_v_m_s.mean : 0.5 * (spec.separation_delta_v_m_s.lower + spec.separation_delta_v_m_s.upper);
     if (dv != 0.0) {
       // Backwards along the velocity, tilted by the cone angle at the clock angle.
       const Vec3d back = -v.normalized();
@@ -166,18 +166,19 @@ Draw draw_sample(const DispersionSpec& s, std::uint64_t seed, std::uint64_t inde
   return d;
 }
 
-std::vector<ImpactSample> fly_dispersed(const Mission& m, const flight::FlightInputs<double>& nominal, const Draw* d) {
+std::vector<ImpactSample> fly_dispersed(const Mission& m, const DispersionSpec& spec, const flight::FlightInputs<double>& nominal,
+                                        const Draw* d) {
   flight::SimulationOptions so;
   so.record_samples = false;
   const auto nominal_flight = flight::simulate(m, nominal, so);
   const std::size_t events = nominal_flight.events.size();
   std::vector<bool> numerical(events);
   for (std::size_t k = 0; k < events; ++k)
-    numerical[k] = m.safety.dispersions.impact_model == "auto" && !nominal_flight.events[k].is_fairing &&
+    numerical[k] = spec.impact_model == "auto" && !nominal_flight.events[k].is_fairing &&
                    nominal_flight.events[k].element >= 0;
   Worker w{m, atmosphere::make_atmosphere(m.atmosphere_settings)};
   bool failed = false;
-  return fly(w, m, nominal, d, events, numerical, failed);
+  return fly(w, m, spec, nominal, d, events, numerical, failed);
 }
 
 void impact_statistics(ObjectDispersion& o, double probability, double R) {
@@ -246,10 +247,10 @@ void impact_statistics(ObjectDispersion& o, double probability, double R) {
   }
 }
 
-DispersionResult run_dispersion(const Mission& m, const flight::FlightInputs<double>& nominal,
+DispersionResult run_dispersion(const Mission& m, const SafetySpec& safety, const flight::FlightInputs<double>& nominal,
                                 const DispersionOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
-  const DispersionSpec& spec = m.safety.dispersions;
+  const DispersionSpec& spec = safety.dispersions;
   DispersionResult res;
   // The nominal flight fixes the objects (one per event) and their impact models.
   flight::SimulationOptions so;
@@ -270,7 +271,7 @@ DispersionResult run_dispersion(const Mission& m, const flight::FlightInputs<dou
   {
     Worker w{m, atmosphere::make_atmosphere(m.atmosphere_settings)};
     bool failed = false;
-    const auto nom = fly(w, m, nominal, nullptr, events, numerical, failed);
+    const auto nom = fly(w, m, spec, nominal, nullptr, events, numerical, failed);
     for (std::size_t k = 0; k < events; ++k) res.objects[k].nominal = nom[k];
   }
   int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -282,7 +283,7 @@ DispersionResult run_dispersion(const Mission& m, const flight::FlightInputs<dou
     for (int i = next++; i < opt.samples; i = next++) {
       const Draw d = draw_sample(spec, opt.seed, static_cast<std::uint64_t>(i), m.vehicle.elements.size(), events);
       bool f = false;
-      const auto imp = fly(w, m, nominal, &d, events, numerical, f);
+      const auto imp = fly(w, m, spec, nominal, &d, events, numerical, f);
       failed[i] = f;
       for (std::size_t k = 0; k < events; ++k) res.objects[k].samples[i] = imp[k];
     }
@@ -298,7 +299,7 @@ DispersionResult run_dispersion(const Mission& m, const flight::FlightInputs<dou
     ObjectDispersion& o = res.objects[k];
     impact_statistics(o, opt.ellipse_probability, R);
     const Zone* zone = nullptr;
-    for (const auto& dz : m.safety.drop_zones)
+    for (const auto& dz : safety.drop_zones)
       if (dz.object == o.object) zone = &dz.zone;
     o.has_zone = zone != nullptr;
     int outside = 0, land = 0;

@@ -74,13 +74,13 @@ struct DispersionResult {
   double wall_time_s = 0.0;
 };
 
-DispersionResult run_dispersion(const Mission& mission, const flight::FlightInputs<double>& nominal,
+DispersionResult run_dispersion(const Mission& mission, const SafetySpec& safety, const flight::FlightInputs<double>& nominal,
                                 const DispersionOptions& options);
 
 // One flight with the deviations of `draw` (null: the undispersed flight), the impact point of
 // every event's object in flight order, with the mission's impact models (exposed for tests).
-std::vector<ImpactSample> fly_dispersed(const Mission& mission, const flight::FlightInputs<double>& nominal,
-                                        const Draw* draw);
+std::vector<ImpactSample> fly_dispersed(const Mission& mission, const DispersionSpec& spec,
+                                        const flight::FlightInputs<double>& nominal, const Draw* draw);
 
 // Fills the statistics of one object from its samples (exposed for tests).
 void impact_statistics(ObjectDispersion& o, double ellipse_probability, double radius_m);

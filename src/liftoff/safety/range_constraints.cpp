@@ -5,11 +5,11 @@
 
 namespace liftoff::safety {
 
-std::vector<MarginRecord> check_range_safety(const flight::FlightResult<double>& fr, const Mission& m,
+std::vector<MarginRecord> check_range_safety(const flight::FlightResult<double>& fr, const Mission& m, const SafetySpec& safety,
                                              double tolerance_m) {
   const double R = m.earth.equatorial_radius_m;
   std::vector<MarginRecord> out;
-  for (const DropZone& dz : m.safety.drop_zones) {
+  for (const DropZone& dz : safety.drop_zones) {
     MarginRecord rec;
     rec.what = "drop zone of " + dz.object;
     rec.margin_m = kNoImpactZoneMargin_rad * R;
@@ -29,7 +29,7 @@ std::vector<MarginRecord> check_range_safety(const flight::FlightResult<double>&
     rec.samples_violating = rec.holds ? 0 : 1;
     out.push_back(rec);
   }
-  for (const KeepOut& k : m.safety.keep_out) {
+  for (const KeepOut& k : safety.keep_out) {
     MarginRecord rec;
     rec.what = "keep-out " + k.zone.name;
     rec.margin_m = kNoImpactKeepOutMargin_rad * R;

@@ -77,6 +77,6 @@ struct MarginRecord {
 // Meant for the dense re-flight (design/optimize.cpp's `reflown`), as the q limit is checked.
 // `tolerance_m` is allowed below zero (nodes of the optimizer vs dense samples).
 std::vector<MarginRecord> check_range_safety(const flight::FlightResult<double>& flight, const Mission& mission,
-                                             double tolerance_m = 0.0);
+                                             const SafetySpec& safety, double tolerance_m = 0.0);
 
 }  // namespace liftoff::safety

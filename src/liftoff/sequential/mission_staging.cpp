@@ -181,7 +181,7 @@ FairingBooking fairing_booking(const Mission& m) {
   return b;
 }
 
-double ideal_velocity_gain_m_s(const Mission& m) {
+double ideal_velocity_gain_m_s(const design::PosedMission& m) {
   if (!m.problem.orbit.altitude_m)
     throw std::invalid_argument(fmt::format("{}: optimize.target_orbit needs an altitude for the sequential method", m.source_file));
   const auto& e = m.earth;

@@ -4,7 +4,7 @@
 // use. See docs/sequential.md ("Input") and docs/models/staging.md (sections 4-5).
 #include <vector>
 
-#include "liftoff/mission/mission.hpp"
+#include "liftoff/design/posed_mission.hpp"
 #include "liftoff/staging/optimal_staging.hpp"
 #include "liftoff/staging/parallel_staging.hpp"
 
@@ -36,7 +36,7 @@ FairingBooking fairing_booking(const Mission& mission);
 
 // The ideal V_f - V_i of the reference: sqrt(GM/(a + h_target)) minus omega_E a cos(latitude).
 // Throws std::invalid_argument if the mission has no target altitude.
-double ideal_velocity_gain_m_s(const Mission& mission);
+double ideal_velocity_gain_m_s(const design::PosedMission& mission);
 
 // The fairing spec of a booking for a stage of propellant mass m_p (fraction = t mdot / m_p, <= 1).
 // `boosters` (the sized groups, all units): the booster phases before the jettison last as long as the sized

@@ -70,7 +70,7 @@ std::string violated_list(const design::OptimizationOutcome& out) {
 
 }  // namespace
 
-std::vector<double> estimate_initial_losses(const Mission& mission, std::string* source) {
+std::vector<double> estimate_initial_losses(const design::PosedMission& mission, std::string* source) {
   const int n = number_of_stages(mission);
   std::vector<StageIteration> st(n);
   bool ok = false;
@@ -104,7 +104,7 @@ std::vector<double> estimate_initial_losses(const Mission& mission, std::string*
   return losses;
 }
 
-SequentialResult run(const Mission& mission, const SequentialOptions& opt) {
+SequentialResult run(const design::PosedMission& mission, const SequentialOptions& opt) {
   const auto t_start = Clock::now();
   if (!mission.problem.present || mission.problem.objective != design::Objective::min_liftoff_mass)
     throw std::invalid_argument(fmt::format("{}: the sequential method needs an optimize section with objective "
@@ -127,7 +127,7 @@ SequentialResult run(const Mission& mission, const SequentialOptions& opt) {
   const FairingBooking booking = fairing_booking(mission);
   double gain = ideal_velocity_gain_m_s(mission);
 
-  Mission work = mission;
+  design::PosedMission work = mission;
   work.problem.objective = design::Objective::max_payload;
   work.problem.sized_elements.clear();
   work.vehicle.payload_mass_kg = design_payload;

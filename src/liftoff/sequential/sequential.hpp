@@ -37,7 +37,7 @@ struct SequentialOptions {
 // The first sizing's losses: per stage, ideal increment minus speed gained in a flight of the file's vehicle
 // with the file's steering (docs/sequential.md, "First losses"); the loss model of that section where the
 // flight does not complete. `source` receives "first flight" or "loss model".
-std::vector<double> estimate_initial_losses(const Mission& mission, std::string* source = nullptr);
+std::vector<double> estimate_initial_losses(const design::PosedMission& mission, std::string* source = nullptr);
 
 struct StageIteration {
   std::string name;
@@ -95,6 +95,6 @@ struct SequentialResult {
 // Runs the loop. The mission's problem must be min_liftoff_mass with every stage sized (the file of
 // the simultaneous case). Throws std::invalid_argument for unusable input; solver trouble and
 // infeasible sizings end the run with a status instead.
-SequentialResult run(const Mission& mission, const SequentialOptions& options = {});
+SequentialResult run(const design::PosedMission& mission, const SequentialOptions& options = {});
 
 }  // namespace liftoff::sequential

@@ -19,7 +19,7 @@ struct Attempt {
   bool solved = false;
 };
 
-Attempt attempt(const Mission& m, const Eigen::VectorXd* warm, const PointOptions& o) {
+Attempt attempt(const io::MissionFile& m, const Eigen::VectorXd* warm, const PointOptions& o) {
   Attempt a;
   const auto t0 = std::chrono::steady_clock::now();
   try {
@@ -58,7 +58,7 @@ Attempt attempt(const Mission& m, const Eigen::VectorXd* warm, const PointOption
 
 }  // namespace
 
-Mission mission_with(const YAML::Node& root, const std::string& file, const std::vector<SweepAxis>& axes,
+io::MissionFile mission_with(const YAML::Node& root, const std::string& file, const std::vector<SweepAxis>& axes,
                      const std::vector<double>& values) {
   YAML::Node copy = YAML::Clone(root);
   std::string label;
@@ -70,7 +70,7 @@ Mission mission_with(const YAML::Node& root, const std::string& file, const std:
   out.SetDoublePrecision(17);
   out << copy;
   try {
-    Mission m = io::parse_mission(out.c_str(), fmt::format("{} [{}]", file, label));
+    io::MissionFile m = io::parse_mission(out.c_str(), fmt::format("{} [{}]", file, label));
     if (!m.problem.present) throw io::InputError(fmt::format("{}: optimize: missing (required for liftoff sweep)", file));
     return m;
   } catch (const io::InputError& e) {
@@ -78,7 +78,7 @@ Mission mission_with(const YAML::Node& root, const std::string& file, const std:
   }
 }
 
-PointResult solve_point(const Mission& m, const Eigen::VectorXd* warm, const PointOptions& options) {
+PointResult solve_point(const io::MissionFile& m, const Eigen::VectorXd* warm, const PointOptions& options) {
   Attempt first = attempt(m, warm, options);
   if (!warm) {
     first.r.start = "default guess";

@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "liftoff/mission/mission.hpp"
+#include "liftoff/io/mission_file.hpp"
 #include "liftoff/trade/grid.hpp"
 
 namespace liftoff::trade {
 
 // The mission file `root` with each axis' key set to `values`; validated like a file
 // (throws io::InputError, naming the file and the assignments).
-Mission mission_with(const YAML::Node& root, const std::string& file, const std::vector<SweepAxis>& axes,
+io::MissionFile mission_with(const YAML::Node& root, const std::string& file, const std::vector<SweepAxis>& axes,
                      const std::vector<double>& values);
 
 struct PointOptions {
@@ -38,6 +38,6 @@ struct PointResult {
 
 // Solves one mission; `warm` (may be null) is a neighbour's optimum, used when it has the
 // same number of variables.
-PointResult solve_point(const Mission& mission, const Eigen::VectorXd* warm, const PointOptions& options);
+PointResult solve_point(const io::MissionFile& mission, const Eigen::VectorXd* warm, const PointOptions& options);
 
 }  // namespace liftoff::trade

@@ -44,9 +44,9 @@ struct ObjectiveQuantity {
   double value = 0.0, sign = 1.0;
 };
 
-ObjectiveQuantity objective_quantity(const Mission& m, const flight::FlightResult<double>& f,
+ObjectiveQuantity objective_quantity(const design::ProblemSpec& spec, const flight::FlightResult<double>& f,
                                      const flight::FlightInputs<double>& in) {
-  switch (m.problem.objective) {
+  switch (spec.objective) {
     case Objective::min_liftoff_mass: return {f.liftoff_mass_kg, 1.0};
     case Objective::max_payload: return {in.payload_mass_kg, -1.0};
     case Objective::max_final_mass: return {f.final.mass_kg, -1.0};
@@ -66,7 +66,7 @@ double lagrangian_at_payload(const LaunchProblem& base, const Eigen::VectorXd& x
   const auto f = flight::simulate(p.mission(), in);
   if (!f.ok()) return NAN;
   const auto g = p.constraint_values(f, in);
-  double l = objective_quantity(p.mission(), f, in).value;
+  double l = objective_quantity(p.spec(), f, in).value;
   for (std::size_t i = 0; i < mu.size(); ++i) l += mu[i] * g[i];
   return l;
 }
@@ -79,7 +79,7 @@ std::vector<Sensitivity> sensitivities(const LaunchProblem& problem, const desig
   const auto& cons = problem.constraint_list();
   if (!design::accepted(o.status) || lambda.size() != static_cast<long>(cons.size()) || !o.flight.ok()) return out;
   const Mission& m = problem.mission();
-  const ObjectiveQuantity q = objective_quantity(m, o.flight, o.inputs);
+  const ObjectiveQuantity q = objective_quantity(problem.spec(), o.flight, o.inputs);
   // The solver minimises f = sign * Q / F; F from the two values at the optimum.
   const double f_scaled = o.solve.objective;
   if (!(std::abs(f_scaled) > 0.0)) return out;
@@ -126,7 +126,7 @@ std::vector<Sensitivity> sensitivities(const LaunchProblem& problem, const desig
     if (out[k].equality || lambda_sum[k] > 1e-6 * std::abs(f_scaled)) active.push_back(out[k]);
 
   // Payload: a parameter, not a bound; d Q* / d m_PL = d L / d m_PL at the optimum.
-  if (m.problem.objective != Objective::max_payload) {
+  if (problem.spec().objective != Objective::max_payload) {
     const double p0 = m.vehicle.payload_mass_kg;
     const double h = std::max(1.0, 1e-3 * p0);
     try {

@@ -17,7 +17,7 @@ namespace liftoff::trade {
 struct SweepPlan {
   std::string file;
   Grid grid;
-  std::vector<Mission> missions;  // one per point, grid order
+  std::vector<io::MissionFile> missions;  // one per point, grid order
   std::vector<int> anchor;
   std::vector<long> parent;       // continuation tree (-1: the anchor)
 };
