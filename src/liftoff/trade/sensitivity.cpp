@@ -60,7 +60,7 @@ double lagrangian_at_payload(const LaunchProblem& base, const Eigen::VectorXd& x
                              double payload_kg) {
   Mission m = base.mission();
   m.vehicle.payload_mass_kg = payload_kg;
-  const LaunchProblem p(m);
+  const LaunchProblem p(m, base.spec());
   if (p.constraint_list().size() != mu.size() || p.num_variables() != x.size()) return NAN;
   const auto in = p.inputs_at(x);
   const auto f = flight::simulate(p.mission(), in);
