@@ -15,6 +15,9 @@ inline constexpr std::size_t max_elements = 16;        // stages + booster group
 inline constexpr std::size_t max_phases = 64;
 inline constexpr std::size_t max_impact_points = 32;
 inline constexpr std::size_t max_drag_points = 200;
+// Steering nodes of one phase: multiple shooting has no variable cap (one segment per node
+// interval); 200 nodes bound the work of a flight (single shooting refuses more than 48 variables).
+inline constexpr int max_nodes_per_phase = 200;
 inline constexpr double min_structural_mass_kg = 1.0;   // per unit; also fairing and payload
 inline constexpr double min_structural_fraction = 1e-3;
 inline constexpr double max_structural_fraction = 0.99;

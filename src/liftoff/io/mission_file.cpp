@@ -287,7 +287,8 @@ flight::Steering parse_steering(const YamlReader& rd, const YAML::Node& s, const
     if (rd.has(s, "pitch_deg") || rd.has(s, "yaw_deg"))
       rd.fail(s, path, "give either nodes (an initial guess is built) or pitch_deg and yaw_deg");
     const int n = rd.integer(s, path, "nodes");
-    if (n < 1 || n > 20) rd.fail(s["nodes"], path + ".nodes", "must lie in 1..20");
+    if (n < 1 || n > limits::max_nodes_per_phase)
+      rd.fail(s["nodes"], path + ".nodes", fmt::format("must lie in 1..{}", limits::max_nodes_per_phase));
     st.pitch_rad.assign(n, std::nan(""));  // filled by design::fill_initial_steering
     st.yaw_rad.assign(n, std::nan(""));
     return st;
@@ -297,7 +298,8 @@ flight::Steering parse_steering(const YamlReader& rd, const YAML::Node& s, const
   if (pitch.empty()) rd.fail(s["pitch_deg"], path + ".pitch_deg", "must list at least one node");
   if (pitch.size() != yaw.size())
     rd.fail(s["yaw_deg"], path + ".yaw_deg", fmt::format("has {} nodes but pitch_deg has {}", yaw.size(), pitch.size()));
-  if (pitch.size() > 20) rd.fail(s["pitch_deg"], path + ".pitch_deg", "at most 20 nodes");
+  if (pitch.size() > static_cast<std::size_t>(limits::max_nodes_per_phase))
+    rd.fail(s["pitch_deg"], path + ".pitch_deg", fmt::format("at most {} nodes", limits::max_nodes_per_phase));
   for (std::size_t i = 0; i < pitch.size(); ++i) {
     if (std::abs(pitch[i]) > 90.0) rd.fail(s["pitch_deg"][i], at_index(path + ".pitch_deg", i), "must lie in [-90, 90]");
     if (std::abs(yaw[i]) > 720.0) rd.fail(s["yaw_deg"][i], at_index(path + ".yaw_deg", i), "must lie in [-720, 720]");
