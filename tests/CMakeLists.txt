@@ -41,3 +41,6 @@ add_test(NAME robust.perturbed_starts CONFIGURATIONS robust
   COMMAND liftoff_unit_tests --gtest_also_run_disabled_tests --gtest_filter=RobustSurvey.DISABLED_*)
 set_tests_properties(robust.perturbed_starts PROPERTIES LABELS robust TIMEOUT 600
   ENVIRONMENT "LIFTOFF_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+# Betts' Delta III launch (issue 9): the published optimum within 0.01 % (about 2 s).
+add_test(NAME benchmark.delta3_betts
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/delta3_betts.sh $<TARGET_FILE:liftoff_cli> ${PROJECT_SOURCE_DIR} ${Python3_EXECUTABLE})
