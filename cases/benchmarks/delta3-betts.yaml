@@ -34,7 +34,7 @@
 # yaml-language-server: $schema=../../schema/mission.schema.json
 name: Betts Delta III launch (four phases, published optimum 7529.712412 kg)
 
-earth: {model: sphere, equatorial_radius_m: 6378145, gm_m3_s2: 3.986012e14, rotation_rad_s: 7.29211585e-5}
+earth: {model: sphere, equatorial_radius_m: 6378145, gm_m3_s2: 3.986012e+14, rotation_rad_s: 7.29211585e-5}
 atmosphere: {model: exponential, density_sea_level_kg_m3: 1.225, scale_height_m: 7200}
 launch_site: {latitude_deg: 28.5, longitude_deg: 0, altitude_m: 0}
 
@@ -100,7 +100,7 @@ flight:
 
 optimize:
   objective: max_final_mass
-  tolerance: 1e-6
+  tolerance: 1.0e-6
   transcription: multiple_shooting
   pitch_bounds_deg: [-90, 90]
   target_orbit: {semi_major_axis_km: 24361.140, eccentricity: 0.7308, inclination_deg: 28.5,
