@@ -24,6 +24,7 @@ void add_optimize(CLI::App& app, Action& action) {
     std::string mission, out, solver, initial_guess;
     bool quiet = false;
     int max_iterations = 0;
+    int threads = 0;
   };
   auto o = std::make_shared<Opts>();
   auto* cmd = app.add_subcommand("optimize", "simultaneous stage and trajectory optimisation (problem P_I)");
@@ -35,6 +36,8 @@ void add_optimize(CLI::App& app, Action& action) {
       ->check(CLI::Range(1, 10000));
   cmd->add_option("--initial-guess", o->initial_guess, "start from an earlier result directory (its result.json variables, by name)");
   cmd->add_flag("--quiet", o->quiet, "no iteration log");
+  cmd->add_option("--threads", o->threads, "threads flying the multiple-shooting segments (default 1; results identical for any count)")
+      ->check(CLI::Range(1, 64));
   cmd->callback([o, &action] {
     action = [o] {
       io::OutputDir out(o->out);  // checked before any work
@@ -46,6 +49,7 @@ void add_optimize(CLI::App& app, Action& action) {
         fmt::print(stderr, "  warm start from {}: {} variables mapped by name, {} from the program's guess\n", o->initial_guess, w.mapped, w.kept);
         m = w.mission;
       }
+      if (o->threads > 0) m.problem.threads = o->threads;
       out.lock();
       design::SolverOptions so;
       so.max_iterations = o->max_iterations > 0 ? o->max_iterations : m.problem.max_iterations;

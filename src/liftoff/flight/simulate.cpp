@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "liftoff/flight/dynamics.hpp"
+#include "liftoff/flight/segment_pool.hpp"
 #include "liftoff/flight/sized_engines.hpp"
 #include "liftoff/mission/mission.hpp"
 
@@ -54,17 +55,22 @@ int aero_element(const Mission& m, const std::vector<bool>& attached) {
   return -1;
 }
 
-// Steps [first, last) of a phase of `steps` equal steps.
+// Steps [first, last) of a phase of `steps` equal steps. The samples are appended to `samples`,
+// or with `slots` written to slots[0 .. last - first) (pre-sized: segments flown concurrently).
 template <class T>
 void rk4_phase(const PhaseContext<T>& c, State<T>& y, int steps, int first, int last, int phase_index,
-               std::vector<StepSample<T>>* samples, bool* hit_ground, double ground_altitude_m) {
+               std::vector<StepSample<T>>* samples, bool* hit_ground, double ground_altitude_m,
+               StepSample<T>* slots = nullptr) {
   const T h = c.duration_s / double(steps);
   State<T> k1, k2, k3, k4, yt;
   StepSample<T> s;
   for (int i = first; i < last; ++i) {
     const T tau = h * double(i);
     phase_dynamics(c, tau, y, k1, &s);
-    if (samples) {
+    if (slots) {
+      s.phase = phase_index;
+      slots[i - first] = s;
+    } else if (samples) {
       s.phase = phase_index;
       samples->push_back(s);
     }
@@ -400,34 +406,91 @@ void simulate_into(FlightResult<T>& res, const Mission& m, const FlightInputs<T>
     auto tag_samples = [&] {
       if (plan && samples) res.segments.sample_segment.resize(samples->size(), segment);
     };
-    if (plan) {
+    // Segment k's steering: the (at most two) nodes of its interval seeded into the angle slots.
+    const int nodes = ph.steering.kind == SteeringKind::pitch_yaw ? int(in.pitch_rad[p].size()) : 0;
+    auto seed_angles = [&](PhaseContext<T>& cs, std::size_t k) {
+      if (nodes == 0) return;
+      const int j = plan->segments[k].first_step * nodes / steps[p];  // node interval [j, j+1] of the profile
+      auto& refs = res.segments.angles[k];
+      for (int a = 0; a < 2; ++a) {
+        const int node = j + a;  // profile node (0: the phase start)
+        AngleRef pr_ref, yr_ref;
+        if (node > 0) {
+          pr_ref = {int(p), node - 1, false};
+          yr_ref = {int(p), node - 1, true};
+        } else {
+          pr_ref = last_pitch_ref;
+          yr_ref = last_yaw_defined ? last_yaw_ref : AngleRef{int(p), 0, true};
+        }
+        const int slot = plan->angle_slot < 0 ? -1 : plan->angle_slot + 2 * a;
+        if (pr_ref.phase >= 0) cs.steering.pitch_rad[node] = seed(value_of(cs.steering.pitch_rad[node]), slot, 1.0);
+        if (yr_ref.phase >= 0) cs.steering.yaw_rad[node] = seed(value_of(cs.steering.yaw_rad[node]), slot < 0 ? -1 : slot + 1, 1.0);
+        refs[2 * a] = pr_ref;
+        refs[2 * a + 1] = yr_ref;
+      }
+    };
+    auto last_step = [&](std::size_t k) { return k + 1 < seg_end ? plan->segments[k + 1].first_step : steps[p]; };
+    if (replace) {
+      // Given start states: the segments are independent and flown on o.threads threads, each
+      // into its own part of the pre-sized samples. A segment after the first integrates its
+      // losses from 0; they are offset afterwards in flight order (no sums across threads), so
+      // the result is the same for any thread count.
+      const std::size_t count = seg_end - seg_begin;
+      std::vector<PhaseContext<T>> ctx(count, c);
+      std::vector<State<T>> ys(count);
+      for (std::size_t i = 0; i < count; ++i) {
+        const std::size_t k = seg_begin + i;
+        seed_angles(ctx[i], k);
+        if (i == 0) {
+          ys[i] = y;
+        } else {
+          const auto& x = (*plan->starts)[k];
+          for (int r = 0; r < 6; ++r)
+            ys[i](r) = seed(x(r), plan->state_slot < 0 ? -1 : plan->state_slot + r, (*plan->start_scales)[r]);
+          for (int r = 6; r < 10; ++r) ys[i](r) = constant<T>(0.0, nd);
+        }
+      }
+      const std::size_t base = samples ? samples->size() : 0;
+      if (samples) samples->resize(base + std::size_t(steps[p]));
+      run_jobs(int(count), o.threads, [&](int i) {
+        const std::size_t k = seg_begin + std::size_t(i);
+        const int first = plan->segments[k].first_step;
+        bool ground = false;  // never set: no ground with given starts
+        rk4_phase(ctx[i], ys[i], steps[p], first, last_step(k), static_cast<int>(p), samples, &ground,
+                  ground_altitude_m, samples ? samples->data() + base + first : nullptr);
+      });
+      for (std::size_t i = 0; i < count; ++i) {
+        const std::size_t k = seg_begin + i;
+        if (i > 0) {  // the joint: end of segment k-1, as begin_segment records it
+          res.segments.end_r_eci.push_back(ys[i - 1].template segment<3>(0));
+          res.segments.end_v_eci.push_back(ys[i - 1].template segment<3>(3));
+          segment = int(k);
+          res.segments.reached = int(k) + 1;
+          const Losses<double> off{value_of(ys[i - 1](6)), value_of(ys[i - 1](7)), value_of(ys[i - 1](8)), value_of(ys[i - 1](9))};
+          ys[i](6) += off.gravity_m_s;
+          ys[i](7) += off.drag_m_s;
+          ys[i](8) += off.pressure_m_s;
+          ys[i](9) += off.tvc_m_s;
+          if (samples)
+            for (std::size_t q = base + plan->segments[k].first_step; q < base + std::size_t(last_step(k)); ++q) {
+              auto& l = (*samples)[q].losses;
+              l.gravity_m_s += off.gravity_m_s;
+              l.drag_m_s += off.drag_m_s;
+              l.pressure_m_s += off.pressure_m_s;
+              l.tvc_m_s += off.tvc_m_s;
+            }
+        }
+        if (samples) res.segments.sample_segment.resize(base + std::size_t(last_step(k)), segment);
+      }
+      y = ys.back();
+      c = ctx.back();
+    } else if (plan) {
       // Segment by segment; each uses at most two steering nodes (the plan cuts at nodes).
-      const int nodes = ph.steering.kind == SteeringKind::pitch_yaw ? int(in.pitch_rad[p].size()) : 0;
       for (std::size_t k = seg_begin; k < seg_end; ++k) {
         if (k > seg_begin) begin_segment(int(k));
-        const int first = plan->segments[k].first_step;
-        const int last = k + 1 < seg_end ? plan->segments[k + 1].first_step : steps[p];
-        if (nodes > 0) {
-          const int j = first * nodes / steps[p];  // node interval [j, j+1] of the profile
-          auto& refs = res.segments.angles[k];
-          for (int a = 0; a < 2; ++a) {
-            const int node = j + a;  // profile node (0: the phase start)
-            AngleRef pr_ref, yr_ref;
-            if (node > 0) {
-              pr_ref = {int(p), node - 1, false};
-              yr_ref = {int(p), node - 1, true};
-            } else {
-              pr_ref = last_pitch_ref;
-              yr_ref = last_yaw_defined ? last_yaw_ref : AngleRef{int(p), 0, true};
-            }
-            const int slot = plan->angle_slot < 0 ? -1 : plan->angle_slot + 2 * a;
-            if (pr_ref.phase >= 0) c.steering.pitch_rad[node] = seed(value_of(c.steering.pitch_rad[node]), slot, 1.0);
-            if (yr_ref.phase >= 0) c.steering.yaw_rad[node] = seed(value_of(c.steering.yaw_rad[node]), slot < 0 ? -1 : slot + 1, 1.0);
-            refs[2 * a] = pr_ref;
-            refs[2 * a + 1] = yr_ref;
-          }
-        }
-        rk4_phase(c, y, steps[p], first, last, static_cast<int>(p), samples, &hit_ground, ground_altitude_m);
+        seed_angles(c, k);
+        rk4_phase(c, y, steps[p], plan->segments[k].first_step, last_step(k), static_cast<int>(p), samples,
+                  &hit_ground, ground_altitude_m);
         tag_samples();
         if (hit_ground) break;
       }

@@ -38,6 +38,10 @@ struct SimulationOptions {
   double absolute_tolerance = 1e-8;
   double output_step_s = 1.0;  // sample spacing of the adaptive flight [s]
   const ShootingPlan* shooting = nullptr;  // fixed-step only
+  // Multiple shooting with given start states: the segments of a phase are flown on this many
+  // threads (flight/segment_pool.hpp); every segment writes its own samples, so the result is
+  // bit-identical for any count (docs/architecture.md, "Segments on threads").
+  int threads = 1;
 };
 
 // Fixed-step RK4 with the mission's step counts: the whole flight is a smooth function
