@@ -38,6 +38,8 @@ nlohmann::json staging_json(const Mission& m, const staging::ParallelStagingResu
     j["stages"].push_back({{"name", s.name}, {"delta_v_m_s", s.delta_v_m_s}, {"mass_ratio", num(s.mass_ratio)},
                            {"structural_mass_kg", s.structural_mass_kg}, {"propellant_mass_kg", s.propellant_mass_kg},
                            {"initial_mass_kg", s.initial_mass_kg}});
+  j["ignition_mass_bounded_stages"] = nlohmann::json::array();  // thrust-to-weight condition active (docs/models/staging.md 7)
+  for (int k : r.active_ignition_bounds) j["ignition_mass_bounded_stages"].push_back(r.stages[k].name);
   if (!pr.boosters.empty()) {
     j["boosters"] = nlohmann::json::array();
     const int n = static_cast<int>(r.stages.size());
@@ -108,13 +110,15 @@ void add_staging(CLI::App& app, Action& action) {
     struct Opts {
       std::string mission;
       double delta_v = 0;
-      bool json = false;
+      bool json = false, no_twr = false;
     };
     auto o = std::make_shared<Opts>();
     auto* cmd = app.add_subcommand("stage", "loss-free optimal staging of the mission's stages (problem P_S)");
     cmd->add_option("mission", o->mission, "mission file (YAML)")->required();
     cmd->add_option("--delta-v", o->delta_v, "total ideal delta-v [m/s]")->required();
     cmd->add_flag("--json", o->json, "print the sizing as JSON");
+    cmd->add_flag("--no-thrust-to-weight", o->no_twr,
+                  "P_S without the thrust-to-weight condition (stages above the first no heavier at ignition than in the file)");
     cmd->callback([o, &action] {
       action = [o] {
         const Mission m = io::load_mission(o->mission);
@@ -125,7 +129,7 @@ void add_staging(CLI::App& app, Action& action) {
         double fraction = 0;
         try {
           b = sequential::fairing_booking(m);
-          pr = sequential::loss_free_staging(m, o->delta_v);
+          pr = sequential::loss_free_staging(m, o->delta_v, !o->no_twr);
           if (b.present)
             fraction = sequential::fairing_spec(m, b, pr.serial.stages[b.stage_index].propellant_mass_kg, &pr.boosters)
                            .jettison_fraction_of_stage_propellant;
@@ -153,6 +157,9 @@ void add_staging(CLI::App& app, Action& action) {
         for (const auto& s : pr.boosters)
           fmt::print("  {:<10} {:>10.1f} {:>10} {:>12.1f} {:>12.1f} {:>14.1f}  (booster group, all units)\n", s.name,
                      s.delta_v_m_s, "-", s.structural_mass_kg, s.propellant_mass_kg, s.initial_mass_kg);
+        for (int k : r.active_ignition_bounds)
+          fmt::print("  {}: held at its thrust-to-weight bound (mass at ignition {:.1f} kg, the file's; docs/models/staging.md)\n",
+                     r.stages[k].name, r.stages[k].initial_mass_kg);
         for (const auto& g : pr.held_groups)
           fmt::print("  {}: held at the file's size (the loss-free optimum drops it; docs/sequential.md)\n", g);
         if (!pr.boosters.empty())
@@ -168,7 +175,7 @@ void add_staging(CLI::App& app, Action& action) {
       int max_iterations = 50;
       std::vector<double> initial_losses;
       double relaxation = 1.0;
-      bool quiet = false, solver_log = false;
+      bool quiet = false, solver_log = false, no_twr = false;
     };
     auto o = std::make_shared<Opts>();
     auto* cmd = app.add_subcommand("compare", "the sequential staging-trajectory method against the simultaneous one");
@@ -180,6 +187,7 @@ void add_staging(CLI::App& app, Action& action) {
     cmd->add_option("--initial-losses", o->initial_losses, "losses of the first sizing per stage, m/s (default: estimated, docs/sequential.md)");
     cmd->add_option("--relaxation", o->relaxation, "loss update factor in (0, 1] (default 1: plain substitution)");
     cmd->add_flag("--quiet", o->quiet, "no iteration log");
+    cmd->add_flag("--no-thrust-to-weight", o->no_twr, "the sequential sizing's P_S without the thrust-to-weight condition");
     cmd->add_flag("--solver-log", o->solver_log, "the solver's log of every trajectory optimisation");
     cmd->callback([o, &action] {
       action = [o] {
@@ -201,6 +209,7 @@ void add_staging(CLI::App& app, Action& action) {
         so.solver = solver;
         so.verbose = !o->quiet;
         so.inner_verbose = o->solver_log;
+        so.thrust_to_weight = !o->no_twr;
         sequential::SequentialResult seq;
         try {
           if (fixed_vehicle) {

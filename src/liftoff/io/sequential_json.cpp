@@ -20,6 +20,7 @@ nlohmann::json sequential_iteration_json(const sequential::Iteration& it) {
                       {"trajectory_solver_iterations", it.inner_iterations},
                       {"trajectory_warm_started", it.warm_started},
                       {"trajectory_cold_restart", it.cold_restart},
+                      {"trajectory_continuation_steps", it.continuation_steps},
                       {"vehicle_enlargements", it.enlargements},
                       {"update_backtracks", it.backtracks},
                       {"relaxation", num(it.relaxation)},
@@ -29,6 +30,7 @@ nlohmann::json sequential_iteration_json(const sequential::Iteration& it) {
   for (const auto& s : it.stages)
     j["stages"].push_back({{"name", s.name},
                            {"ideal_delta_v_m_s", num(s.ideal_delta_v_m_s)},
+                           {"ignition_mass_bounded", s.ignition_mass_bounded},
                            {"assumed_loss_m_s", num(s.assumed_loss_m_s)},
                            {"delta_v_m_s", num(s.delta_v_m_s)},
                            {"structural_mass_kg", num(s.structural_mass_kg)},

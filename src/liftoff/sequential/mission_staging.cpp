@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace liftoff::sequential {
@@ -34,18 +35,35 @@ staging::ParallelStagingResult consistent_sizing(const Mission& m, Sizer&& size)
   double mp = nominal_propellant(m, b.stage_index);
   staging::ParallelStagingResult r;
   std::vector<staging::StageSizing> groups;
+  // Without booster burn times in the booking the map is scalar, mp <- phi(mp): its residual r(mp) = phi(mp) - mp
+  // is solved by the secant method from the first two iterates of the plain iteration, which converges to the
+  // same fixed point in a few sizings instead of ~36 (each is a full P_S: 20 s of CPU for Delta II's two groups).
+  const bool scalar = b.booster_burnouts.empty();
+  // With boosters P_S is a numerical search whose optimum moves by ~1e-6 of m_p from one fraction to the next
+  // (measured on Delta II: the plain iteration wandered at +-0.01 kg of 11,660 kg and stopped by chance after
+  // ~36 sizings, or never): the fixed point is taken to 1e-5 there, to 1e-8 for serial stages (exact P_S).
+  const double tol = number_of_boosters(m) > 0 ? 1e-5 : 1e-8;
+  double x_prev = NAN, r_prev = NAN;
   for (int i = 0; i < 100; ++i) {
     const staging::FairingSpec f = fairing_spec(m, b, mp, groups.empty() ? nullptr : &groups);
     r = size(&f);
     const double phi = r.serial.stages[b.stage_index].propellant_mass_kg;
-    bool done = std::abs(phi - mp) <= 1e-8 * std::max(1.0, mp);
+    bool done = std::abs(phi - mp) <= tol * std::max(1.0, mp);
     for (int g : b.booster_burnouts) {
       const double before = groups.empty() ? nominal_propellant(m, number_of_stages(m) + g) : groups[g].propellant_mass_kg;
-      done = done && std::abs(r.boosters[g].propellant_mass_kg - before) <= 1e-8 * std::max(1.0, before);
+      done = done && std::abs(r.boosters[g].propellant_mass_kg - before) <= tol * std::max(1.0, before);
     }
-    mp = phi;
     groups = r.boosters;
     if (done || b.at_burnout) return r;
+    const double res = phi - mp;
+    double next = phi;
+    if (scalar && std::isfinite(r_prev) && res != r_prev) {
+      const double secant = mp - res * (mp - x_prev) / (res - r_prev);
+      if (std::isfinite(secant) && secant > 0) next = secant;
+    }
+    x_prev = mp;
+    r_prev = res;
+    mp = next;
   }
   return r;
 }
@@ -208,13 +226,31 @@ staging::FairingSpec fairing_spec(const Mission& m, const FairingBooking& b, dou
   return f;
 }
 
-staging::ParallelStagingResult loss_free_staging(const Mission& m, double total_dv) {
+std::vector<double> ignition_mass_bounds(const Mission& m) {
+  const int n = number_of_stages(m);
+  const FairingBooking b = fairing_booking(m);
+  std::vector<double> bounds(n, std::numeric_limits<double>::infinity());
+  double above = m.vehicle.payload_mass_kg;  // the file's mass at ignition of stage k, built top-down
+  for (int k = n - 1; k >= 0; --k) {
+    const auto& el = m.vehicle.elements[k];
+    above += el.count * el.structural_mass_kg + nominal_propellant(m, k);
+    if (b.present && b.stage_index == k) above += b.mass_kg;  // carried at the ignition of k and below
+    if (k > 0) bounds[k] = above;
+  }
+  return bounds;
+}
+
+staging::ParallelStagingResult loss_free_staging(const Mission& m, double total_dv, bool thrust_to_weight) {
   const double pl = m.vehicle.payload_mass_kg;
+  const std::vector<double> bounds = thrust_to_weight ? ignition_mass_bounds(m) : std::vector<double>{};
   if (number_of_boosters(m) == 0) {
     const auto specs = stage_specs(m);
-    return consistent_sizing(m, [&](const staging::FairingSpec* f) { return from_serial(staging::optimal_staging(specs, total_dv, pl, f)); });
+    return consistent_sizing(m, [&](const staging::FairingSpec* f) {
+      return from_serial(staging::optimal_staging_bounded(specs, total_dv, pl, f, bounds));
+    });
   }
   auto v = parallel_vehicle(m);
+  v.max_ignition_mass_kg = bounds;
   auto size = [&](const staging::FairingSpec* f) { return staging::optimal_staging_parallel(v, total_dv, pl, f); };
   auto r = consistent_sizing(m, size);
   if (hold_dropped_groups(m, r, &v)) r = consistent_sizing(m, size);
@@ -222,25 +258,29 @@ staging::ParallelStagingResult loss_free_staging(const Mission& m, double total_
 }
 
 staging::ParallelStagingResult size_with_losses(const Mission& m, double gain, const std::vector<double>& losses,
-                                                std::vector<double>* dv_star) {
+                                                std::vector<double>* dv_star, bool thrust_to_weight) {
   const auto specs = stage_specs(m);
   if (losses.size() != specs.size())
     throw std::invalid_argument(fmt::format("{} stage losses given for {} stages", losses.size(), specs.size()));
   const double pl = m.vehicle.payload_mass_kg;
   const bool parallel = number_of_boosters(m) > 0;
   staging::ParallelVehicle v = parallel ? parallel_vehicle(m) : staging::ParallelVehicle{};
+  const std::vector<double> bounds = thrust_to_weight ? ignition_mass_bounds(m) : std::vector<double>{};
+  v.max_ignition_mass_kg = bounds;
   std::vector<double> star;
   auto size = [&](const staging::FairingSpec* f) {
     const auto opt = parallel ? staging::optimal_staging_parallel(v, gain, pl, f)
-                              : from_serial(staging::optimal_staging(specs, gain, pl, f));
+                              : from_serial(staging::optimal_staging_bounded(specs, gain, pl, f, bounds));
     star.clear();
     std::vector<double> dv;
     for (std::size_t k = 0; k < specs.size(); ++k) {
       star.push_back(opt.serial.stages[k].delta_v_m_s);
       dv.push_back(star.back() + losses[k]);
     }
-    return parallel ? staging::size_parallel_for_stage_delta_v(v, dv, pl, f)
-                    : from_serial(staging::size_for_stage_delta_v(specs, dv, pl, f));
+    auto sized = parallel ? staging::size_parallel_for_stage_delta_v(v, dv, pl, f)
+                          : from_serial(staging::size_for_stage_delta_v(specs, dv, pl, f));
+    sized.serial.active_ignition_bounds = opt.serial.active_ignition_bounds;  // those of dv*
+    return sized;
   };
   auto r = consistent_sizing(m, size);
   if (parallel && hold_dropped_groups(m, r, &v)) r = consistent_sizing(m, size);

@@ -44,15 +44,23 @@ double ideal_velocity_gain_m_s(const Mission& mission);
 staging::FairingSpec fairing_spec(const Mission& mission, const FairingBooking& booking, double stage_propellant_kg,
                                   const std::vector<staging::StageSizing>* boosters = nullptr);
 
-// Loss-free optimal staging of the mission's stages (and boosters) for the total ideal delta-v, the fairing
-// booked as the flight drops it (the jettison fraction is iterated to consistency with the sized propellant).
-staging::ParallelStagingResult loss_free_staging(const Mission& mission, double total_delta_v_m_s);
+// The thrust-to-weight condition of P_S (docs/models/staging.md section 7): each stage above the first at least
+// the thrust-to-weight at ignition it has in the file, psi_k = T_k / (g0 m_i,k(file)) with the file's engine
+// T_k = mdot_k c_k; as its engine is fixed, that is m_i,k <= m_i,k(file). One bound per serial stage, stage 0
+// (lift-off) +infinity: the lift-off mass is P_S's objective, and the sequential loop checks lift-off T/W.
+std::vector<double> ignition_mass_bounds(const Mission& mission);
 
-// Sizing for dv_k = dv_k* + loss_k with dv* the loss-free optimum of `ideal_gain_m_s`, the fairing
-// booked consistently with the sized propellant. `dv_star` receives dv_k*.
+// Loss-free optimal staging of the mission's stages (and boosters) for the total ideal delta-v, the fairing
+// booked as the flight drops it (the jettison fraction is iterated to consistency with the sized propellant),
+// with the thrust-to-weight condition of ignition_mass_bounds unless `thrust_to_weight` is false.
+staging::ParallelStagingResult loss_free_staging(const Mission& mission, double total_delta_v_m_s,
+                                                 bool thrust_to_weight = true);
+
+// Sizing for dv_k = dv_k* + loss_k with dv* the loss-free optimum of `ideal_gain_m_s` (as loss_free_staging),
+// the fairing booked consistently with the sized propellant. `dv_star` receives dv_k*.
 staging::ParallelStagingResult size_with_losses(const Mission& mission, double ideal_gain_m_s,
                                                 const std::vector<double>& losses_m_s,
-                                                std::vector<double>* dv_star = nullptr);
+                                                std::vector<double>* dv_star = nullptr, bool thrust_to_weight = true);
 
 // The mission with the sized structural masses written into its elements (per unit for boosters).
 void apply_sizing(const staging::ParallelStagingResult& sizing, Mission& mission);

@@ -13,6 +13,7 @@
 #include "liftoff/design/optimize.hpp"
 #include "liftoff/design/status.hpp"
 #include "liftoff/flight/simulate.hpp"
+#include "liftoff/sequential/trajectory_step.hpp"
 
 namespace liftoff::sequential {
 namespace {
@@ -33,17 +34,6 @@ void stage_losses(const flight::FlightResult<double>& fl, int n, std::vector<Sta
     s.integrated_loss_m_s += (pr.end.losses - pr.start.losses).total_m_s();
   }
   for (auto& s : *stages) s.loss_m_s = s.flown_delta_v_m_s - s.speed_gain_m_s;
-}
-
-// The previous optimum as the starting point of this problem, clamped into its bounds (same layout only).
-bool warm_start(design::LaunchProblem& problem, const Eigen::VectorXd& x_prev, const std::vector<std::string>& names) {
-  if (x_prev.size() != problem.num_variables() || int(names.size()) != problem.num_variables()) return false;
-  for (int i = 0; i < problem.num_variables(); ++i)
-    if (problem.variable_name(i) != names[i]) return false;
-  Eigen::VectorXd lo, hi;
-  problem.variable_bounds(lo, hi);
-  problem.set_initial_point(x_prev.cwiseMax(lo).cwiseMin(hi));
-  return true;
 }
 
 // A sized vehicle below this lift-off thrust-to-weight makes the update step back (halved towards the last losses).
@@ -151,8 +141,19 @@ SequentialResult run(const Mission& mission, const SequentialOptions& opt) {
   double prev_abs_error = NAN, prev_error = NAN;
   double w = opt.relaxation;
   int same_sign = 0;
-  Eigen::VectorXd x_prev;
-  std::vector<std::string> names_prev;
+  // The last vehicle that flew and its optimum (warm start and continuation anchor of the next trajectory step);
+  // before the first, the file's vehicle, solved only if a trajectory step needs a continuation anchor.
+  std::unique_ptr<Anchor> anchor;
+  const Mission file_vehicle = work;
+  std::unique_ptr<Anchor> file_anchor;
+  bool file_anchor_tried = false;
+  auto fallback = [&]() -> const Anchor* {
+    if (!file_anchor_tried) {
+      file_anchor_tried = true;
+      file_anchor = solve_anchor(file_vehicle, solver, so);
+    }
+    return file_anchor.get();
+  };
   std::vector<double> prev_losses;
   for (int it = 1; it <= opt.max_iterations; ++it) {
     const auto t0 = Clock::now();
@@ -169,11 +170,14 @@ SequentialResult run(const Mission& mission, const SequentialOptions& opt) {
     // (a) Sizing, then (b) the trajectory of the fixed vehicle for maximum payload. A sizing that is
     // infeasible is retried with the update halved back towards the last losses; a trajectory step that
     // does not end optimal is retried from the file's steering, then with a larger vehicle.
-    for (int attempt = 0;; ++attempt) {
+    // A trajectory step that fails after an update first halves that update (towards the last vehicle that
+    // flew), up to opt.trajectory_backtracks times; then, or in the first iteration, the vehicle is enlarged.
+    int trajectory_backtracks = 0;
+    for (;;) {
       sizing_ok = false;
       for (int back = 0; back < 6 && !sizing_ok; ++back) {
         try {
-          sized = size_with_losses(mission, gain, losses, &dv_star);
+          sized = size_with_losses(mission, gain, losses, &dv_star, opt.thrust_to_weight);
           Mission trial = work;
           apply_sizing(sized, trial);
           const double twr = liftoff_thrust_to_weight(trial, sized.serial.liftoff_mass_kg);
@@ -198,39 +202,36 @@ SequentialResult run(const Mission& mission, const SequentialOptions& opt) {
                             sized.serial.liftoff_mass_kg);
         break;
       }
-      threw.clear();
-      out = design::OptimizationOutcome{};
-      for (int start = 0; start < 2; ++start) {
-        if (start == 1 && x_prev.size() == 0) break;  // no warm start was tried: nothing to retry
-        try {
-          auto shared_problem = std::make_shared<design::LaunchProblem>(work);
-          design::LaunchProblem& problem = *shared_problem;
-          rec.warm_started = start == 0 && warm_start(problem, x_prev, names_prev);
-          rec.cold_restart = start == 1;
-          out = design::optimize(problem, solver, so);
-          res.last_problem = shared_problem;
-          res.last_outcome = out;
-          threw.clear();
-          if (design::accepted(out.status) && out.flight.ok()) {
-            x_prev = out.solve.x;
-            names_prev.clear();
-            for (int i = 0; i < problem.num_variables(); ++i) names_prev.push_back(problem.variable_name(i));
-          }
-        } catch (const std::exception& e) {
-          threw = e.what();
-          out.status = "failed";
-        }
-        if (design::accepted(out.status) && out.flight.ok()) break;
-        if (!rec.warm_started) break;  // a cold start already: a restart would repeat it
+      const TrajectoryStep step = solve_trajectory(work, anchor.get(), fallback, solver, so);
+      out = step.outcome;
+      threw = step.threw;
+      if (step.problem) {
+        res.last_problem = step.problem;
+        res.last_outcome = out;
       }
-      if (design::accepted(out.status) && out.flight.ok()) break;
-      if (attempt >= opt.enlargements) break;
+      rec.warm_started = step.warm_started;
+      rec.cold_restart = step.cold_restart;
+      rec.continuation_steps = step.continuation_steps;
+      if (step.ok()) {
+        anchor = std::make_unique<Anchor>(step.anchor());
+        break;
+      }
+      if (!prev_losses.empty() && trajectory_backtracks < opt.trajectory_backtracks) {
+        ++trajectory_backtracks;
+        ++rec.backtracks;
+        for (int k = 0; k < n; ++k) losses[k] = prev_losses[k] + 0.5 * (losses[k] - prev_losses[k]);
+        if (opt.verbose)
+          std::fprintf(stderr, "sequential %3d: trajectory step ended '%s' for a %.1f kg vehicle; halving the update\n", it,
+                       out.status.c_str(), sized.serial.liftoff_mass_kg);
+        continue;
+      }
+      if (rec.enlargements >= opt.enlargements) break;
       // The sized vehicle cannot fly the orbit under the constraints: enlarge it (more assumed loss).
       // Geometric steps (f, 2f, 4f, ... of dv_k*): a vehicle far too small for its losses (a low thrust-to-weight
       // upper stage) is reached in a few steps, a nearly right one is not grown much.
       ++rec.enlargements;
-      const double step = opt.enlargement_fraction * std::ldexp(1.0, rec.enlargements - 1);
-      for (int k = 0; k < n; ++k) losses[k] += step * dv_star[k];
+      const double step_fraction = opt.enlargement_fraction * std::ldexp(1.0, rec.enlargements - 1);
+      for (int k = 0; k < n; ++k) losses[k] += step_fraction * dv_star[k];
       if (opt.verbose)
         std::fprintf(stderr, "sequential %3d: trajectory step ended '%s' for a %.1f kg vehicle; enlarging it\n", it,
                      out.status.c_str(), sized.serial.liftoff_mass_kg);
@@ -246,6 +247,8 @@ SequentialResult run(const Mission& mission, const SequentialOptions& opt) {
         StageIteration s;
         s.name = specs[k].name;
         s.ideal_delta_v_m_s = dv_star[k];
+        s.ignition_mass_bounded = std::find(sized.serial.active_ignition_bounds.begin(),
+                                            sized.serial.active_ignition_bounds.end(), k) != sized.serial.active_ignition_bounds.end();
         s.assumed_loss_m_s = losses[k];
         s.delta_v_m_s = sized.serial.stages[k].delta_v_m_s;
         s.structural_mass_kg = sized.serial.stages[k].structural_mass_kg;
@@ -268,8 +271,11 @@ SequentialResult run(const Mission& mission, const SequentialOptions& opt) {
       rec.wall_time_s = seconds_since(t0);
       res.history.push_back(rec);
       res.final_mission = work;
-      const std::string tried = fmt::format("{}{} enlargement(s) of the vehicle", rec.cold_restart ? "a cold restart and " : "",
-                                            rec.enlargements);
+      const std::string tried =
+          fmt::format("{}{}{} halving(s) of the update and {} enlargement(s) of the vehicle",
+                      rec.cold_restart ? "a cold restart, " : "",
+                      rec.continuation_steps > 0 ? fmt::format("a vehicle continuation (failed at step {}), ", rec.continuation_steps) : "",
+                      rec.backtracks, rec.enlargements);
       if (out.status == "not attempted")
         stop(it, "diverged", "trajectory", threw);
       else if (!threw.empty())

@@ -26,8 +26,10 @@ struct SequentialOptions {
   double relaxation = 1.0;           // largest loss update factor w: loss_new = loss_old + w (loss_traj - loss_old)
   bool adaptive_relaxation = true;   // halve w when the payload error changes sign, grow it back by 1.5 otherwise
   double min_relaxation = 0.1;       // the adaptive w never goes below this
+  int trajectory_backtracks = 3;     // a trajectory step that fails after an update halves the update this often
   int enlargements = 3;              // a trajectory step that fails is retried with a larger vehicle this often
   double enlargement_fraction = 0.05; // enlargement j adds 2^(j-1) times this fraction of dv_k* to every stage's loss
+  bool thrust_to_weight = true;      // P_S with the thrust-to-weight condition (mission_staging.hpp ignition_mass_bounds)
   std::string solver;                // empty: the mission's
   int inner_max_iterations = 0;      // 0: the mission's
   bool verbose = false;              // one line per iteration on stderr
@@ -42,6 +44,7 @@ std::vector<double> estimate_initial_losses(const Mission& mission, std::string*
 struct StageIteration {
   std::string name;
   double ideal_delta_v_m_s = 0;      // dv_k* (loss-free optimum)
+  bool ignition_mass_bounded = false; // dv_k* held by the thrust-to-weight condition (the stage at its bound)
   double assumed_loss_m_s = 0;       // loss_k used in the sizing
   double delta_v_m_s = 0;            // dv_k = dv_k* + loss_k
   double structural_mass_kg = 0, propellant_mass_kg = 0, initial_mass_kg = 0;
@@ -62,8 +65,9 @@ struct Iteration {
   std::string inner_status;           // the trajectory optimisation's status, or "sizing infeasible"
   int inner_iterations = 0;
   bool warm_started = false;          // started from the previous iteration's optimum (set_initial_point)
-  bool cold_restart = false;          // the warm start failed; solved again from the file's steering
-  int backtracks = 0;                 // the loss update was halved this often (sizing infeasible or T/W < 1.1)
+  bool cold_restart = false;          // the warm start failed; solved again from the program's first guess
+  int continuation_steps = 0;         // the vehicle continuation ran this many steps (trajectory_step.hpp); 0: not needed
+  int backtracks = 0;                 // the loss update was halved this often (sizing infeasible, T/W < 1.1, trajectory failed)
   int enlargements = 0;               // the trajectory step failed this often and the vehicle was enlarged
   double relaxation = NAN;            // the loss update factor applied after this iteration
   double trajectory_vf_minus_vi_m_s = NAN;

@@ -33,6 +33,7 @@ struct StagingResult {
   double payload_mass_kg;          // m_PL (without the fairing)
   double total_delta_v_m_s;        // sum of the stage delta-v's
   std::vector<StageSizing> stages; // bottom (first stage, index 0) to top
+  std::vector<int> active_ignition_bounds;  // stages held at their ignition-mass bound (bounded_staging.hpp)
 };
 
 // The fairing: carried from lift-off, dropped during the burn of stage `stage_index` (0-based) once

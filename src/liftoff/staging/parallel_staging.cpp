@@ -233,7 +233,10 @@ BlockSizing block_mass(const ParallelVehicle& v, const std::vector<double>& mp_b
   return s;
 }
 
-// The lightest lower block for `dv`: cyclic coordinate search over the groups' propellant masses.
+// The lightest lower block for `dv`: cyclic coordinate search over the groups' propellant masses. The first
+// pass searches each group over its whole feasible range; later passes search a bracket of four times the
+// group's last step around it, and each pass ends with a line search along the pass's displacement (the
+// coordinate search alone zigzags along the valley of two coupled groups: 40 full passes took ~20 s for Delta II).
 BlockSizing best_block(const ParallelVehicle& v, double above, double F, double phi, double dv) {
   const std::size_t G = v.boosters.size();
   std::vector<double> mp(G, 0.0);
@@ -245,8 +248,10 @@ BlockSizing best_block(const ParallelVehicle& v, double above, double F, double 
   }
   BlockSizing best = block_mass(v, mp, above, F, phi, dv);
   if (free_groups == 0 || !std::isfinite(best.mass_kg)) return best;
+  std::vector<double> last_step(G, 0.0);
   for (int pass = 0; pass < (free_groups == 1 ? 1 : 40); ++pass) {
     const double before = best.mass_kg;
+    const std::vector<double> start = mp;
     for (std::size_t g = 0; g < G; ++g) {
       if (v.boosters[g].fixed_propellant_kg >= 0) continue;
       auto f = [&](double x) {
@@ -254,12 +259,43 @@ BlockSizing best_block(const ParallelVehicle& v, double above, double F, double 
         trial[g] = x;
         return block_mass(v, trial, above, F, phi, dv).mass_kg;
       };
-      double hi = 0.05 * best.mass_kg;  // the largest feasible group propellant, by doubling
-      for (int i = 0; i < 60 && std::isfinite(f(hi)); ++i) hi *= 2;
+      double lo = 0.0;
+      double hi = 0.05 * best.mass_kg;
+      if (pass == 0) {
+        for (int i = 0; i < 60 && std::isfinite(f(hi)); ++i) hi *= 2;  // the largest feasible propellant, by doubling
+      } else {
+        const double d = std::max(4 * std::fabs(last_step[g]), 1e-7 * best.mass_kg);
+        lo = std::max(0.0, mp[g] - d);
+        hi = mp[g] + d;
+      }
       double fmin = kInf;
-      const double x = scan_golden_min(f, 0.0, hi, &fmin);
+      const double x = scan_golden_min(f, lo, hi, &fmin);
+      last_step[g] = 0;
       if (fmin < best.mass_kg) {
+        last_step[g] = x - mp[g];
         mp[g] = x;
+        best = block_mass(v, mp, above, F, phi, dv);
+      }
+    }
+    if (free_groups > 1) {  // along the pass's displacement: mp(t) = start + t (mp - start), t in [0, t_max]
+      std::vector<double> d(G);
+      double t_max = 4.0;
+      for (std::size_t g = 0; g < G; ++g) {
+        d[g] = mp[g] - start[g];
+        if (d[g] < 0) t_max = std::min(t_max, start[g] / -d[g]);
+      }
+      auto along = [&](double t) {
+        std::vector<double> trial(G);
+        for (std::size_t g = 0; g < G; ++g) trial[g] = std::max(0.0, start[g] + t * d[g]);
+        return trial;
+      };
+      double fmin = kInf;
+      const double t = scan_golden_min([&](double tt) { return block_mass(v, along(tt), above, F, phi, dv).mass_kg; }, 0.0,
+                                       t_max, &fmin);
+      if (fmin < best.mass_kg) {
+        const std::vector<double> moved = along(t);
+        for (std::size_t g = 0; g < G; ++g) last_step[g] = moved[g] - start[g];
+        mp = moved;
         best = block_mass(v, mp, above, F, phi, dv);
       }
     }
@@ -356,13 +392,22 @@ ParallelStagingResult optimal_staging_parallel(const ParallelVehicle& v, double 
   const FairingSpec* uf = sp.upper_has_fairing ? &sp.upper_fairing : nullptr;
   double bound_u = 0;
   for (const auto& s : sp.upper) bound_u += -s.exhaust_velocity_m_s * std::log(s.structural_fraction);
+  const std::vector<double> upper_bounds =
+      v.max_ignition_mass_kg.size() == v.stages.size()
+          ? std::vector<double>(v.max_ignition_mass_kg.begin() + 1, v.max_ignition_mass_kg.end())
+          : std::vector<double>{};
+  auto upper_for = [&](double dv_u) { return optimal_staging_bounded(sp.upper, dv_u, payload, uf, upper_bounds); };
   auto above_for = [&](double dv_u) {
     if (sp.upper.empty()) return payload;
-    return optimal_staging(sp.upper, dv_u, payload, uf).liftoff_mass_kg;
+    return upper_for(dv_u).liftoff_mass_kg;
   };
   auto mass_for = [&](double dv_u) {
     if (dv_u >= bound_u && !sp.upper.empty()) return kInf;
-    return best_block(v, above_for(dv_u), sp.core_fairing, sp.core_fairing_fraction, total - dv_u).mass_kg;
+    try {
+      return best_block(v, above_for(dv_u), sp.core_fairing, sp.core_fairing_fraction, total - dv_u).mass_kg;
+    } catch (const std::invalid_argument&) {
+      return kInf;  // the stages above cannot meet their ignition-mass bounds with dv_u
+    }
   };
   double dv_u = 0;
   if (!sp.upper.empty()) {
@@ -375,8 +420,10 @@ ParallelStagingResult optimal_staging_parallel(const ParallelVehicle& v, double 
   if (!std::isfinite(b.mass_kg))
     fail(where, "total delta-v " + std::to_string(total) + " m/s cannot be reached by the core and its boosters");
   if (sp.upper.empty()) return assemble(v, sp, nullptr, payload, b);
-  const StagingResult upper = optimal_staging(sp.upper, dv_u, payload, uf);
-  return assemble(v, sp, &upper, payload, b);
+  const StagingResult upper = upper_for(dv_u);
+  ParallelStagingResult r = assemble(v, sp, &upper, payload, b);
+  for (int k : upper.active_ignition_bounds) r.serial.active_ignition_bounds.push_back(k + 1);
+  return r;
 }
 
 ParallelStagingResult size_parallel_for_stage_delta_v(const ParallelVehicle& v, const std::vector<double>& dv,

@@ -6,6 +6,7 @@
 // exhaust velocity of the burning set). Equations and searches: docs/models/staging.md, section 5.
 #include <vector>
 
+#include "liftoff/staging/bounded_staging.hpp"
 #include "liftoff/staging/optimal_staging.hpp"
 
 namespace liftoff::staging {
@@ -26,6 +27,9 @@ struct ParallelVehicle {
   std::vector<StageSpec> stages;   // serial stages, bottom (the core) first
   double core_mass_flow_kg_s = 0;  // > 0
   std::vector<BoosterSpec> boosters;
+  // Bounds on the serial stages' masses at ignition (the thrust-to-weight condition, bounded_staging.hpp), one
+  // per stage; empty: none. Stage 0's (lift-off) is not applied by P_S.
+  std::vector<double> max_ignition_mass_kg;
 };
 
 // The result: `stages` as for the serial case (stage 0's delta_v_m_s is the ideal increment of the whole
