@@ -155,6 +155,8 @@ SequentialResult run(const Mission& mission, const SequentialOptions& opt) {
     return file_anchor.get();
   };
   std::vector<double> prev_losses;
+  std::shared_ptr<const design::LaunchProblem> good_problem;  // the last accepted trajectory step
+  design::OptimizationOutcome good_outcome;
   for (int it = 1; it <= opt.max_iterations; ++it) {
     const auto t0 = Clock::now();
     Iteration rec;
@@ -173,6 +175,7 @@ SequentialResult run(const Mission& mission, const SequentialOptions& opt) {
     // A trajectory step that fails after an update first halves that update (towards the last vehicle that
     // flew), up to opt.trajectory_backtracks times; then, or in the first iteration, the vehicle is enlarged.
     int trajectory_backtracks = 0;
+    bool edge_stop = false;
     for (;;) {
       sizing_ok = false;
       for (int back = 0; back < 6 && !sizing_ok; ++back) {
@@ -202,7 +205,10 @@ SequentialResult run(const Mission& mission, const SequentialOptions& opt) {
                             sized.serial.liftoff_mass_kg);
         break;
       }
-      const TrajectoryStep step = solve_trajectory(work, anchor.get(), fallback, solver, so);
+      // The vehicle continuation only in iteration 1 (from the file's vehicle), where no earlier steering exists;
+      // later iterations keep the warm and cold starts (a continuation there found poor local optima on Case II).
+      const TrajectoryStep step = it == 1 ? solve_trajectory(work, nullptr, fallback, solver, so)
+                                          : solve_trajectory(work, anchor.get(), nullptr, solver, so, 0);
       out = step.outcome;
       threw = step.threw;
       if (step.problem) {
@@ -214,9 +220,16 @@ SequentialResult run(const Mission& mission, const SequentialOptions& opt) {
       rec.continuation_steps = step.continuation_steps;
       if (step.ok()) {
         anchor = std::make_unique<Anchor>(step.anchor());
+        good_problem = step.problem;
+        good_outcome = out;
         break;
       }
-      if (!prev_losses.empty() && trajectory_backtracks < opt.trajectory_backtracks) {
+      // Halving applies to the 2-cycle signature only: the loop comes back to a vehicle the trajectory step cannot
+      // fly within two iterations of an enlargement (Minotaur I); otherwise the vehicle is enlarged as before.
+      bool recent_enlargement = false;
+      for (std::size_t h = res.history.size() >= 2 ? res.history.size() - 2 : 0; h < res.history.size(); ++h)
+        recent_enlargement = recent_enlargement || res.history[h].enlargements > 0;
+      if (!prev_losses.empty() && recent_enlargement && trajectory_backtracks < opt.trajectory_backtracks) {
         ++trajectory_backtracks;
         ++rec.backtracks;
         for (int k = 0; k < n; ++k) losses[k] = prev_losses[k] + 0.5 * (losses[k] - prev_losses[k]);
@@ -224,6 +237,13 @@ SequentialResult run(const Mission& mission, const SequentialOptions& opt) {
           std::fprintf(stderr, "sequential %3d: trajectory step ended '%s' for a %.1f kg vehicle; halving the update\n", it,
                        out.status.c_str(), sized.serial.liftoff_mass_kg);
         continue;
+      }
+      // The halvings are used up and the last vehicle that flew carried more than the design payload: the loop
+      // stops at that feasible edge ("stalled") instead of enlarging, which restarted the cycle (Minotaur I).
+      if (!prev_losses.empty() && recent_enlargement && opt.trajectory_backtracks > 0 && std::isfinite(prev_error) &&
+          prev_error > 0) {
+        edge_stop = true;
+        break;
       }
       if (rec.enlargements >= opt.enlargements) break;
       // The sized vehicle cannot fly the orbit under the constraints: enlarge it (more assumed loss).
@@ -267,6 +287,19 @@ SequentialResult run(const Mission& mission, const SequentialOptions& opt) {
     }
     rec.inner_status = out.status;
     rec.inner_iterations = out.solve.iterations;
+    if (edge_stop) {
+      rec.wall_time_s = seconds_since(t0);
+      res.history.push_back(rec);
+      res.last_problem = good_problem;  // the final design stays the last vehicle that flew
+      res.last_outcome = good_outcome;
+      stop(it, "stalled", "trajectory",
+           fmt::format("the update towards the design payload sizes vehicles the trajectory step cannot fly (last tried "
+                       "{:.0f} kg, '{}', after {} halving(s) of the update back to the last losses); the last vehicle that "
+                       "flew (iteration {}) carries {:+.3f} % of the design payload (tolerance {:.3f} %), a feasible design",
+                       rec.liftoff_mass_kg, out.status, trajectory_backtracks, it - 1, 100 * prev_error,
+                       100 * opt.payload_tolerance));
+      break;
+    }
     if (!design::accepted(out.status) || !out.flight.ok()) {
       rec.wall_time_s = seconds_since(t0);
       res.history.push_back(rec);
