@@ -22,7 +22,8 @@ except Exception as e:
 s, m = j["sequential"], j["simultaneous"]
 ok = True
 why = ""
-last_error = s["history"][-1]["payload_error"] if s.get("history") else None
+errors = [h["payload_error"] for h in s.get("history", []) if h.get("payload_error") is not None]
+last_error = errors[-1] if errors else None  # a stall at the feasible edge ends with an iteration that did not fly
 # converged, or stalled on a vehicle that carries at least the design payload: a feasible design
 if s["status"] == "converged" or (s["status"] == "stalled" and last_error is not None and last_error >= 0):
     if m["status"] == "optimal" and s["liftoff_mass_kg"] < m["liftoff_mass_kg"] * (1 - 1e-3):

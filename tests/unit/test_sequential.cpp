@@ -165,4 +165,21 @@ TEST(Sequential, FailedTrajectoryStepNamesIterationStepAndCause) {
   EXPECT_EQ(j["initial_losses_source"].get<std::string>(), "first flight");
 }
 
+TEST(Sequential, ThrustToWeightBoundsAreTheFilesIgnitionMasses) {
+  // Falcon 9 (cases/launchers/falcon9-min-mass.yaml): payload 22,800 kg, fairing 1,700 kg dropped by stage 2,
+  // stage 2 3,900 + 92,670 kg: stage 2 weighs 121,070 kg at ignition in the file; stage 1 has no bound.
+  const Mission m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/launchers/falcon9-min-mass.yaml");
+  const auto b = sequential::ignition_mass_bounds(m);
+  ASSERT_EQ(b.size(), 2u);
+  EXPECT_TRUE(std::isinf(b[0]));
+  EXPECT_NEAR(b[1], 22800.0 + 1700.0 + 3900.0 + 92670.0, 1e-6);
+  // The loss-free P_S at 9300 m/s gives stage 2 more than that: the bound holds it there, and costs lift-off mass.
+  const auto bounded = sequential::loss_free_staging(m, 9300.0);
+  const auto free = sequential::loss_free_staging(m, 9300.0, false);
+  ASSERT_EQ(bounded.serial.active_ignition_bounds, std::vector<int>{1});
+  EXPECT_NEAR(bounded.serial.stages[1].initial_mass_kg, b[1], 1e-6 * b[1]);
+  EXPECT_GT(free.serial.stages[1].initial_mass_kg, b[1]);
+  EXPECT_GT(bounded.serial.liftoff_mass_kg, free.serial.liftoff_mass_kg);
+}
+
 }  // namespace

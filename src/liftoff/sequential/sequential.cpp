@@ -224,11 +224,11 @@ SequentialResult run(const Mission& mission, const SequentialOptions& opt) {
         good_outcome = out;
         break;
       }
-      // Halving applies to the 2-cycle signature only: the loop comes back to a vehicle the trajectory step cannot
-      // fly within two iterations of an enlargement (Minotaur I); otherwise the vehicle is enlarged as before.
+      // Halving applies once the loop has met the edge of what the trajectory step flies, i.e. after an earlier
+      // enlargement: an update that crosses that edge again is halved instead of enlarging the vehicle, which made
+      // Minotaur I cycle (2- and 3-cycles); before any enlargement the vehicle is enlarged as before (Case II).
       bool recent_enlargement = false;
-      for (std::size_t h = res.history.size() >= 2 ? res.history.size() - 2 : 0; h < res.history.size(); ++h)
-        recent_enlargement = recent_enlargement || res.history[h].enlargements > 0;
+      for (const auto& h : res.history) recent_enlargement = recent_enlargement || h.enlargements > 0;
       if (!prev_losses.empty() && recent_enlargement && trajectory_backtracks < opt.trajectory_backtracks) {
         ++trajectory_backtracks;
         ++rec.backtracks;
