@@ -26,10 +26,14 @@ constexpr double kMaxDynamicPressure_kPa = 60.0;    // our screening value, abov
 constexpr double kMaxQAlpha_kPa_deg = 100.0;        // our screening value (no published limit in our references)
 constexpr double kMaxFairingHeatFlux_W_m2 = 1135.0; // Falcon User's Guide section 4.3.9 (reference README sec. 10)
 
+// A value on its range's end to within this relative margin is not flagged: an active mission limit
+// holds to the optimizer's constraint tolerance (Case I at 5 g: 5 g + 2e-6 %), not to the last digit.
+constexpr double kFlagMargin = 1e-5;
+
 EngineeringCheck make(std::string name, double value, std::string unit, double time_s, std::optional<double> lo,
                       std::optional<double> hi, std::string basis) {
   EngineeringCheck c{std::move(name), value, std::move(unit), time_s, lo, hi, false, std::move(basis)};
-  c.flagged = (lo && value < *lo) || (hi && value > *hi);
+  c.flagged = (lo && value < *lo - kFlagMargin * std::abs(*lo)) || (hi && value > *hi + kFlagMargin * std::abs(*hi));
   return c;
 }
 
@@ -49,11 +53,11 @@ double attitude_angle_rad(double p1, double y1, double p2, double y2) {
   return 2.0 * std::asin(std::min(1.0, 0.5 * chord));
 }
 
-std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<double>& f, const Mission& m) {
+std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<double>& f, const Mission& m,
+                                                 const DeclaredLimits& spec) {
   std::vector<EngineeringCheck> out;
   const auto& samples = f.samples;
   if (samples.empty()) return out;
-  const auto& spec = m.problem;
 
   // Thrust-to-weight at lift-off and at the ignition of every element that starts burning later.
   std::vector<bool> lit(m.vehicle.elements.size(), false);
@@ -89,7 +93,7 @@ std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<doub
   {
     const auto qa = [](const auto& x) { return x.dynamic_pressure_Pa * std::abs(x.alpha_rad); };
     const auto& s = by(qa);
-    const auto [hi, basis] = limit_of(spec.max_q_alpha_Pa_rad, 1e-3 * kDeg, kMaxQAlpha_kPa_deg,
+    const auto [hi, basis] = limit_of(spec.max_q_alpha_Pa_rad, 1e-3 / kDeg, kMaxQAlpha_kPa_deg,
                                       "our screening value (no published structural limit in our references)");
     out.push_back(make("max q-alpha", qa(s) / 1e3 / kDeg, "kPa deg", s.time_s, std::nullopt, hi, basis));
   }
