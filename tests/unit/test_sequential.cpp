@@ -168,7 +168,7 @@ TEST(Sequential, FailedTrajectoryStepNamesIterationStepAndCause) {
 TEST(Sequential, ThrustToWeightBoundsAreTheFilesIgnitionMasses) {
   // Falcon 9 (cases/launchers/falcon9-min-mass.yaml): payload 22,800 kg, fairing 1,700 kg dropped by stage 2,
   // stage 2 3,900 + 92,670 kg: stage 2 weighs 121,070 kg at ignition in the file; stage 1 has no bound.
-  const Mission m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/launchers/falcon9-min-mass.yaml");
+  const io::MissionFile m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/launchers/falcon9-min-mass.yaml");
   const auto b = sequential::ignition_mass_bounds(m);
   ASSERT_EQ(b.size(), 2u);
   EXPECT_TRUE(std::isinf(b[0]));

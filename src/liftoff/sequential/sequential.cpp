@@ -144,7 +144,7 @@ SequentialResult run(const design::PosedMission& mission, const SequentialOption
   // The last vehicle that flew and its optimum (warm start and continuation anchor of the next trajectory step);
   // before the first, the file's vehicle, solved only if a trajectory step needs a continuation anchor.
   std::unique_ptr<Anchor> anchor;
-  const Mission file_vehicle = work;
+  const design::PosedMission file_vehicle = work;
   std::unique_ptr<Anchor> file_anchor;
   bool file_anchor_tried = false;
   auto fallback = [&]() -> const Anchor* {

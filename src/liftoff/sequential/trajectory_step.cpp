@@ -23,7 +23,7 @@ bool warm_start(design::LaunchProblem& problem, const Eigen::VectorXd& x, const 
 }
 
 // One solve of `m`, from `start` when given (and of the same layout), else from the program's guess.
-void solve_once(const Mission& m, const Eigen::VectorXd* x, const std::vector<std::string>* names,
+void solve_once(const design::PosedMission& m, const Eigen::VectorXd* x, const std::vector<std::string>* names,
                 const std::string& solver, const design::SolverOptions& so, TrajectoryStep& step, bool* warm) {
   step.threw.clear();
   try {
@@ -46,14 +46,14 @@ bool TrajectoryStep::ok() const { return design::accepted(outcome.status) && out
 Anchor TrajectoryStep::anchor() const {
   Anchor a;
   if (problem) {
-    a.mission = problem->mission();
+    a.mission = problem->posed();
     a.x = outcome.solve.x;
     a.names = variable_names(*problem);
   }
   return a;
 }
 
-TrajectoryStep solve_trajectory(const Mission& vehicle, const Anchor* anchor, const std::function<const Anchor*()>& fallback,
+TrajectoryStep solve_trajectory(const design::PosedMission& vehicle, const Anchor* anchor, const std::function<const Anchor*()>& fallback,
                                 const std::string& solver, const design::SolverOptions& so, int continuation_steps) {
   TrajectoryStep step;
   // 1. Warm start from the last vehicle that flew.
@@ -85,7 +85,7 @@ TrajectoryStep solve_trajectory(const Mission& vehicle, const Anchor* anchor, co
   TrajectoryStep cont;
   for (int j = 1; j <= continuation_steps; ++j) {
     const double t = double(j) / continuation_steps;
-    Mission mj = vehicle;
+    design::PosedMission mj = vehicle;
     for (std::size_t e = 0; e < to.size(); ++e)
       mj.vehicle.elements[e].structural_mass_kg = from[e].structural_mass_kg + t * (to[e].structural_mass_kg - from[e].structural_mass_kg);
     solve_once(mj, &x, &names, solver, so, cont, nullptr);
@@ -103,7 +103,7 @@ TrajectoryStep solve_trajectory(const Mission& vehicle, const Anchor* anchor, co
   return step;
 }
 
-std::unique_ptr<Anchor> solve_anchor(const Mission& vehicle, const std::string& solver, const design::SolverOptions& so) {
+std::unique_ptr<Anchor> solve_anchor(const design::PosedMission& vehicle, const std::string& solver, const design::SolverOptions& so) {
   TrajectoryStep step;
   solve_once(vehicle, nullptr, nullptr, solver, so, step, nullptr);
   if (!step.ok()) return nullptr;

@@ -15,13 +15,13 @@
 
 #include "liftoff/design/launch_problem.hpp"
 #include "liftoff/design/optimize.hpp"
-#include "liftoff/mission/mission.hpp"
+#include "liftoff/design/posed_mission.hpp"
 
 namespace liftoff::sequential {
 
 // A vehicle whose max-payload optimum is known: the mission (objective max_payload) and its optimum x.
 struct Anchor {
-  Mission mission;
+  design::PosedMission mission;
   Eigen::VectorXd x;
   std::vector<std::string> names;  // the variable names of x (a warm start needs the same layout)
 };
@@ -39,11 +39,11 @@ struct TrajectoryStep {
 
 // `anchor`: the last vehicle that flew (the previous iteration's), or null. `fallback`: the anchor of the
 // continuation when there is none (e.g. the file's vehicle solved on demand); called only when needed.
-TrajectoryStep solve_trajectory(const Mission& vehicle, const Anchor* anchor, const std::function<const Anchor*()>& fallback,
+TrajectoryStep solve_trajectory(const design::PosedMission& vehicle, const Anchor* anchor, const std::function<const Anchor*()>& fallback,
                                 const std::string& solver, const design::SolverOptions& options,
                                 int continuation_steps = 4);
 
 // The max-payload optimum of `vehicle` from the program's first guess (no warm start); null if not accepted.
-std::unique_ptr<Anchor> solve_anchor(const Mission& vehicle, const std::string& solver, const design::SolverOptions& options);
+std::unique_ptr<Anchor> solve_anchor(const design::PosedMission& vehicle, const std::string& solver, const design::SolverOptions& options);
 
 }  // namespace liftoff::sequential
