@@ -180,6 +180,12 @@ TEST(Sequential, ThrustToWeightBoundsAreTheFilesIgnitionMasses) {
   EXPECT_NEAR(bounded.serial.stages[1].initial_mass_kg, b[1], 1e-6 * b[1]);
   EXPECT_GT(free.serial.stages[1].initial_mass_kg, b[1]);
   EXPECT_GT(bounded.serial.liftoff_mass_kg, free.serial.liftoff_mass_kg);
+  // With boosters (Delta II, one stage above the core): stage 2 weighs 5,089 + 840 + 950 + 6,004 = 12,883 kg at
+  // ignition in the file; the scan over the upper delta-v ends at that bound, and it is reported.
+  const io::MissionFile d2 = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/launchers/delta2-7920-min-mass.yaml");
+  const auto held = sequential::loss_free_staging(d2, 9300.0);
+  ASSERT_EQ(held.serial.active_ignition_bounds, std::vector<int>{1});
+  EXPECT_NEAR(held.serial.stages[1].initial_mass_kg, 5089.0 + 840.0 + 950.0 + 6004.0, 1e-3);
 }
 
 }  // namespace

@@ -422,7 +422,14 @@ ParallelStagingResult optimal_staging_parallel(const ParallelVehicle& v, double 
   if (sp.upper.empty()) return assemble(v, sp, nullptr, payload, b);
   const StagingResult upper = upper_for(dv_u);
   ParallelStagingResult r = assemble(v, sp, &upper, payload, b);
-  for (int k : upper.active_ignition_bounds) r.serial.active_ignition_bounds.push_back(k + 1);
+  // Held at a bound: inside the upper P_S, or by the scan over dv_U ending at the bound of the stage above the core.
+  for (std::size_t k = 1; k < r.serial.stages.size(); ++k) {
+    const bool inside = std::find(upper.active_ignition_bounds.begin(), upper.active_ignition_bounds.end(),
+                                  static_cast<int>(k) - 1) != upper.active_ignition_bounds.end();
+    const bool at_scan_end = k == 1 && !upper_bounds.empty() &&
+                             r.serial.stages[k].initial_mass_kg >= upper_bounds[0] * (1 - 1e-6);
+    if (inside || at_scan_end) r.serial.active_ignition_bounds.push_back(static_cast<int>(k));
+  }
   return r;
 }
 
