@@ -175,7 +175,7 @@ void add_staging(CLI::App& app, Action& action) {
     cmd->add_option("mission", o->mission, "mission file (YAML) with an optimize section (min_liftoff_mass: the comparison)")->required();
     cmd->add_option("--out", o->out, "output directory (compare.json)")->required();
     cmd->add_option("--solver", o->solver, "ipopt or slsqp (default: the mission's, else ipopt)")
-        ->check(CLI::IsMember({"ipopt", "slsqp"}));
+        ->check(CLI::IsMember(design::names<design::Solver>()));
     cmd->add_option("--max-iterations", o->max_iterations, "iteration limit of the sequential loop (default 50)");
     cmd->add_option("--initial-losses", o->initial_losses, "losses of the first sizing per stage, m/s (default: estimated, docs/sequential.md)");
     cmd->add_option("--relaxation", o->relaxation, "loss update factor in (0, 1] (default 1: plain substitution)");
@@ -192,7 +192,7 @@ void add_staging(CLI::App& app, Action& action) {
         const bool fixed_vehicle = m.problem.objective != design::Objective::min_liftoff_mass;
         if (o->max_iterations < 1) throw io::InputError("--max-iterations must be at least 1");
         if (!(o->relaxation > 0 && o->relaxation <= 1)) throw io::InputError("--relaxation must lie in (0, 1]");
-        const std::string solver = o->solver.empty() ? m.problem.solver : o->solver;
+        const design::Solver solver = o->solver.empty() ? m.problem.solver : *design::parse_name<design::Solver>(o->solver);
 
         sequential::SequentialOptions so;
         so.initial_losses_m_s = o->initial_losses;

@@ -30,7 +30,7 @@ void add_optimize(CLI::App& app, Action& action) {
   cmd->add_option("mission", o->mission, "mission file (YAML) with an optimize section")->required();
   cmd->add_option("--out", o->out, "output directory (result.json, trajectory.csv)")->required();
   cmd->add_option("--solver", o->solver, "ipopt or slsqp (default: the mission's, else ipopt)")
-      ->check(CLI::IsMember({"ipopt", "slsqp"}));
+      ->check(CLI::IsMember(design::names<design::Solver>()));
   cmd->add_option("--max-iterations", o->max_iterations, "override the iteration limit (1..10000)")
       ->check(CLI::Range(1, 10000));
   cmd->add_option("--initial-guess", o->initial_guess, "start from an earlier result directory (its result.json variables, by name)");
@@ -51,7 +51,7 @@ void add_optimize(CLI::App& app, Action& action) {
       so.max_iterations = o->max_iterations > 0 ? o->max_iterations : m.problem.max_iterations;
       so.tolerance = m.problem.tolerance;
       so.verbose = !o->quiet;
-      const std::string solver = o->solver.empty() ? m.problem.solver : o->solver;
+      const design::Solver solver = o->solver.empty() ? m.problem.solver : *design::parse_name<design::Solver>(o->solver);
       // A solve from the first guess, then the documented homotopy if it does not converge
       // (design/continuation.hpp); a failure is diagnosed in plain words (design/diagnosis.hpp).
       auto cont = design::solve_with_continuation(m, solver, so);

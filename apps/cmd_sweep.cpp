@@ -54,7 +54,7 @@ void add_sweep(CLI::App& app, Action& action) {
   cmd->add_option("--out", o->out, "output directory (sweep.csv, sweep.json, points/, plots)")->required();
   cmd->add_option("--jobs", o->jobs, "points solved at once, each in its own process (the results do not depend on it)")
       ->check(CLI::Range(1, 256));
-  cmd->add_option("--solver", o->solver, "ipopt or slsqp (default: the mission's)")->check(CLI::IsMember({"ipopt", "slsqp"}));
+  cmd->add_option("--solver", o->solver, "ipopt or slsqp (default: the mission's)")->check(CLI::IsMember(design::names<design::Solver>()));
   cmd->add_option("--max-iterations", o->max_iterations, "override the iteration limit of every point");
   cmd->add_flag("--no-plot", o->no_plot, "do not draw the plots");
   cmd->callback([o, &action] {
@@ -66,7 +66,7 @@ void add_sweep(CLI::App& app, Action& action) {
                  plan.grid.point(plan.anchor));
       trade::SweepOptions so;
       so.jobs = o->jobs;
-      so.point = {o->solver, o->max_iterations};
+      so.point = {o->solver.empty() ? std::nullopt : design::parse_name<design::Solver>(o->solver), o->max_iterations};
       std::size_t done = 0;
       so.on_done = [&](std::size_t p, const trade::PointResult& r) {
         std::string values;

@@ -7,7 +7,7 @@
 
 using namespace liftoff;
 
-static void BM_Solve(benchmark::State& state, const char* file, const char* solver) {
+static void BM_Solve(benchmark::State& state, const char* file, design::Solver solver) {
   const io::MissionFile m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + file);
   design::SolverOptions so;
   so.verbose = false;
@@ -22,9 +22,9 @@ static void BM_Solve(benchmark::State& state, const char* file, const char* solv
   state.counters["iterations"] = iterations;
   state.SetLabel(status);
 }
-BENCHMARK_CAPTURE(BM_Solve, case1_ipopt, "kslv2-case1.yaml", "ipopt")->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Solve, case2_ipopt, "kslv2-case2.yaml", "ipopt")->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Solve, case3_ipopt, "kslv2-case3.yaml", "ipopt")->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Solve, case1_ipopt, "kslv2-case1.yaml", design::Solver::ipopt)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Solve, case2_ipopt, "kslv2-case2.yaml", design::Solver::ipopt)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Solve, case3_ipopt, "kslv2-case3.yaml", design::Solver::ipopt)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
 // The same solves in single shooting (multiple shooting is the default above).
 static void BM_SolveSingleShooting(benchmark::State& state, const char* file) {
   io::MissionFile m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + file);
@@ -35,16 +35,16 @@ static void BM_SolveSingleShooting(benchmark::State& state, const char* file) {
   int iterations = 0;
   for (auto _ : state) {
     design::LaunchProblem p(m);
-    iterations = design::optimize(p, "ipopt", so).solve.iterations;
+    iterations = design::optimize(p, design::Solver::ipopt, so).solve.iterations;
   }
   state.counters["iterations"] = iterations;
 }
 BENCHMARK_CAPTURE(BM_SolveSingleShooting, case1_ipopt_ss, "kslv2-case1.yaml")->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
 BENCHMARK_CAPTURE(BM_SolveSingleShooting, case2_ipopt_ss, "kslv2-case2.yaml")->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
 BENCHMARK_CAPTURE(BM_SolveSingleShooting, case3_ipopt_ss, "kslv2-case3.yaml")->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Solve, case1_slsqp, "kslv2-case1.yaml", "slsqp")->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Solve, case2_slsqp, "kslv2-case2.yaml", "slsqp")->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Solve, case3_slsqp, "kslv2-case3.yaml", "slsqp")->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Solve, case1_slsqp, "kslv2-case1.yaml", design::Solver::slsqp)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Solve, case2_slsqp, "kslv2-case2.yaml", design::Solver::slsqp)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Solve, case3_slsqp, "kslv2-case3.yaml", design::Solver::slsqp)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true)->UseRealTime();
 
 // liftoff compare per case: the sequential loop (iterations of staging + trajectory
 // optimisation) beside the simultaneous solve.
@@ -65,7 +65,7 @@ static void BM_Compare(benchmark::State& state, const char* file) {
     seq_s = seq.wall_time_s;
     status = seq.status;
     design::LaunchProblem p(m);
-    const auto o = design::optimize(p, "ipopt", dso);
+    const auto o = design::optimize(p, design::Solver::ipopt, dso);
     sim_iterations = o.solve.iterations;
     sim_s = o.wall_time_s;
   }

@@ -244,9 +244,10 @@ PYBIND11_MODULE(_liftoff, mod) {
         so.max_iterations = max_iterations > 0 ? max_iterations : m.problem.max_iterations;
         so.tolerance = m.problem.tolerance;
         so.verbose = verbose;
-        const std::string solver = solver_in.empty() ? m.problem.solver : solver_in;
-        if (solver != "ipopt" && solver != "slsqp")
-          throw io::InputError("solver must be ipopt or slsqp, not '" + solver + "'");
+        const auto parsed = design::parse_name<design::Solver>(solver_in);
+        if (!solver_in.empty() && !parsed)
+          throw io::InputError("solver must be " + design::name_list<design::Solver>() + ", not '" + solver_in + "'");
+        const design::Solver solver = parsed.value_or(m.problem.solver);
         design::OptimizationOutcome outcome;
         {
           py::gil_scoped_release release;

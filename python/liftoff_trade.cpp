@@ -65,7 +65,7 @@ PYBIND11_MODULE(_trade, mod) {
           const io::MissionFile m = trade::mission_with(YAML::Load(text), file, axes, point_values);
           Eigen::VectorXd x0;
           if (warm) x0 = Eigen::Map<const Eigen::VectorXd>(warm->data(), long(warm->size()));
-          r = trade::solve_point(m, warm ? &x0 : nullptr, {solver, max_iterations});
+          r = trade::solve_point(m, warm ? &x0 : nullptr, {design::parse_name<design::Solver>(solver), max_iterations});
         }
         py::dict d;
         d["status"] = r.status;

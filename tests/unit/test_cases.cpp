@@ -21,7 +21,7 @@ design::OptimizationOutcome solve_case(const char* file) {
   design::LaunchProblem p(m);
   design::SolverOptions so;
   so.verbose = false;
-  return design::optimize(p, "ipopt", so);
+  return design::optimize(p, design::Solver::ipopt, so);
 }
 }  // namespace
 
@@ -113,7 +113,7 @@ TEST(Cases, StructuralLoadLimitIsActiveAndInDegrees) {
   design::LaunchProblem p(m);
   design::SolverOptions so;
   so.verbose = false;
-  const auto o = design::optimize(p, "ipopt", so);
+  const auto o = design::optimize(p, design::Solver::ipopt, so);
   ASSERT_TRUE(design::accepted(o.status)) << o.status;
   double qa_max = 0;
   for (const auto& s : o.flight.samples) qa_max = std::max(qa_max, s.dynamic_pressure_Pa * std::abs(s.alpha_rad));

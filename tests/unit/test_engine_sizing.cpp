@@ -101,7 +101,7 @@ TEST(EngineSizing, PayloadCostFallsAgainstFixedEnginesOnCaseIAt3750kg) {
     design::LaunchProblem p(m);
     design::SolverOptions so;
     so.verbose = false;
-    return design::optimize(p, "ipopt", so);
+    return design::optimize(p, design::Solver::ipopt, so);
   };
   const io::MissionFile fixed = io::load_mission(case_path("kslv2-case1.yaml"));
   const auto a = solve(fixed);

@@ -107,7 +107,7 @@ design::OptimizationOutcome solve_file(const char* name) {
   design::LaunchProblem p(m);
   design::SolverOptions so;
   so.verbose = false;
-  return design::optimize(p, "ipopt", so);
+  return design::optimize(p, design::Solver::ipopt, so);
 }
 }  // namespace
 

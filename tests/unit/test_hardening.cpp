@@ -72,7 +72,7 @@ TEST(Solvers, SlsqpSolvesCase1) {
   design::LaunchProblem p(m);
   design::SolverOptions so;
   so.verbose = false;
-  const auto o = design::optimize(p, "slsqp", so);
+  const auto o = design::optimize(p, design::Solver::slsqp, so);
   ASSERT_TRUE(design::accepted(o.status)) << o.status << o.solve.message;
   for (const auto& r : o.constraints) EXPECT_TRUE(r.reflown_satisfied) << r.name << " = " << r.reflown_value;
   EXPECT_NEAR(o.flight.liftoff_mass_kg / 154406.0, 1.0, 2e-3);

@@ -60,8 +60,8 @@ TEST(Diagnosis, LiftoffThrustToWeightByHand) {
 TEST(Diagnosis, NamesTheBoundThatHoldsTheOptimum) {
   const io::MissionFile m = case1_with_payload(1000);
   design::LaunchProblem p(m);
-  const auto o = design::optimize(p, "ipopt", quiet());
-  const auto d = design::diagnose(p, o, "ipopt", quiet(), false);
+  const auto o = design::optimize(p, design::Solver::ipopt, quiet());
+  const auto d = design::diagnose(p, o, design::Solver::ipopt, quiet(), false);
   bool found = false;
   for (const auto& b : d.bounds)
     if (b.variable.rfind("m_s", 0) == 0) found = found || b.default_bound;
@@ -84,7 +84,7 @@ TEST(Diagnosis, VehicleThatCannotLiftOff) {
 TEST(Diagnosis, BestPayloadOfTheWrittenVehicle) {
   const io::MissionFile m = io::load_mission(source("cases/kslv2-case1.yaml"));
   std::string status;
-  const auto p = design::best_payload_kg(m, "ipopt", quiet(), &status);
+  const auto p = design::best_payload_kg(m, design::Solver::ipopt, quiet(), &status);
   ASSERT_TRUE(p.has_value()) << status;
   EXPECT_GT(*p, 3000.0);
   EXPECT_LT(*p, 6000.0);
@@ -93,7 +93,7 @@ TEST(Diagnosis, BestPayloadOfTheWrittenVehicle) {
 // Continuation: a mission that converges from the guess does not continue.
 TEST(Continuation, NotUsedWhenTheFirstSolveConverges) {
   const io::MissionFile m = io::load_mission(source("cases/kslv2-case1.yaml"));
-  const auto c = design::solve_with_continuation(m, "ipopt", quiet());
+  const auto c = design::solve_with_continuation(m, design::Solver::ipopt, quiet());
   EXPECT_FALSE(c.continued);
   EXPECT_TRUE(design::accepted(c.outcome.status)) << c.outcome.status;
   EXPECT_EQ(c.steps.size(), 1u);
@@ -106,7 +106,7 @@ class LauncherSolve : public ::testing::TestWithParam<const char*> {};
 TEST_P(LauncherSolve, ConvergesFromTheGuess) {
   const io::MissionFile m = io::load_mission(source(std::string("cases/launchers/") + GetParam() + ".yaml"));
   design::LaunchProblem p(m);
-  const auto o = design::optimize(p, "ipopt", quiet());
+  const auto o = design::optimize(p, design::Solver::ipopt, quiet());
   EXPECT_TRUE(design::accepted(o.status)) << o.status << o.solve.message;
   EXPECT_TRUE(o.reflown_constraints_hold);
 }
@@ -121,13 +121,13 @@ TEST(Measure, DISABLED_Case1PayloadSweep) {
   for (double pl = 1000; pl <= 5000; pl += 250) {
     const io::MissionFile m = case1_with_payload(pl);
     const auto t0 = std::chrono::steady_clock::now();
-    const auto c = design::solve_with_continuation(m, "ipopt", quiet());
+    const auto c = design::solve_with_continuation(m, design::Solver::ipopt, quiet());
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     int it = 0;
     for (const auto& s : c.steps) it += s.iterations;
     std::string why;
     if (c.outcome.status != "optimal" && c.outcome.status != "acceptable") {
-      const auto d = design::diagnose(*c.problem, c.outcome, "ipopt", quiet(), !c.continued);
+      const auto d = design::diagnose(*c.problem, c.outcome, design::Solver::ipopt, quiet(), !c.continued);
       for (std::size_t i = 0; i < d.findings.size() && i < 2; ++i) why += d.findings[i] + "; ";
       if (c.continued && c.steps.size() > 1) why = fmt::format("fixed vehicle carries {:.0f} kg; ", c.steps[1].payload_kg) + why;
     } else {
@@ -145,7 +145,7 @@ TEST(Measure, DISABLED_Case1PayloadSweep) {
 TEST(Measure, DISABLED_Case1PerturbedStarts) {
   const io::MissionFile m = io::load_mission(source("cases/kslv2-case1.yaml"));
   design::LaunchProblem base(m);
-  const auto ref = design::optimize(base, "ipopt", quiet());
+  const auto ref = design::optimize(base, design::Solver::ipopt, quiet());
   const double m_ref = ref.flight.liftoff_mass_kg;
   std::mt19937 gen(20261216u);
   std::uniform_real_distribution<double> mass(0.85, 1.15), angle(-5.0, 5.0);
@@ -164,7 +164,7 @@ TEST(Measure, DISABLED_Case1PerturbedStarts) {
     double mass_kg = 0, t = 0;
     int it = 0;
     try {
-      const auto o = design::optimize(p, "ipopt", quiet());
+      const auto o = design::optimize(p, design::Solver::ipopt, quiet());
       status = o.status, mass_kg = o.flight.ok() ? o.flight.liftoff_mass_kg : 0.0, t = o.wall_time_s, it = o.solve.iterations;
     } catch (const std::exception& e) {
       status = std::string("refused: ") + e.what();

@@ -21,7 +21,7 @@ design::OptimizationOutcome solve_ms(io::MissionFile m) {
   EXPECT_GT(p.num_segments(), 5);
   design::SolverOptions so;
   so.verbose = false;
-  return design::optimize(p, "ipopt", so);
+  return design::optimize(p, design::Solver::ipopt, so);
 }
 
 void expect_converged(const design::OptimizationOutcome& o, double liftoff_mass_kg, const std::string& what) {
@@ -80,7 +80,7 @@ TEST(MultipleShootingTest, DISABLED_PerturbedStartsSurvey) {
         design::LaunchProblem p(m);
         design::SolverOptions so;
         so.verbose = false;
-        const auto o = design::optimize(p, "ipopt", so);
+        const auto o = design::optimize(p, design::Solver::ipopt, so);
         if (design::accepted(o.status) && o.reflown_constraints_hold) {
           ++converged;
           if (std::abs(o.flight.liftoff_mass_kg / 154406.0 - 1.0) < 5e-4) ++at_optimum;

@@ -18,9 +18,8 @@ TEST(Provenance, Sha256MatchesFips180Vectors) {
 }
 
 TEST(Provenance, SolverVersionsAreKnown) {
-  EXPECT_EQ(liftoff::io::solver_version("ipopt").substr(0, 2), "3.");
-  EXPECT_EQ(liftoff::io::solver_version("slsqp").substr(0, 2), "2.");
-  EXPECT_EQ(liftoff::io::solver_version("unknown"), "");
+  EXPECT_EQ(liftoff::io::solver_version(liftoff::design::Solver::ipopt).substr(0, 2), "3.");
+  EXPECT_EQ(liftoff::io::solver_version(liftoff::design::Solver::slsqp).substr(0, 2), "2.");
 }
 
 TEST(Provenance, AddsVersionsAndHash) {
@@ -29,7 +28,7 @@ TEST(Provenance, AddsVersionsAndHash) {
   m.source_sha256 = sha256_hex("abc");
   nlohmann::json j;
   j["solver"] = {{"iterations", 3}};
-  liftoff::io::add_provenance(j, m, "ipopt");
+  liftoff::io::add_provenance(j, m, liftoff::design::Solver::ipopt);
   EXPECT_EQ(j["schema_version"], liftoff::io::kResultSchemaVersion);
   EXPECT_EQ(j["program"]["version"], liftoff::io::kProgramVersion);
   EXPECT_EQ(j["mission_file"]["sha256"], m.source_sha256);

@@ -23,7 +23,7 @@ design::OptimizationOutcome solve(const io::MissionFile& m) {
   design::LaunchProblem p(m);
   design::SolverOptions so;
   so.verbose = false;
-  return design::optimize(p, "ipopt", so);
+  return design::optimize(p, design::Solver::ipopt, so);
 }
 const design::ConstraintReport& row(const design::OptimizationOutcome& o, const std::string& start) {
   for (const auto& r : o.constraints)

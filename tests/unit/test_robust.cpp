@@ -30,7 +30,7 @@ design::SolverOptions quiet() {
 
 design::OptimizationOutcome solve(const io::MissionFile& m) {
   design::LaunchProblem p(m);
-  return design::optimize(p, "ipopt", quiet());
+  return design::optimize(p, design::Solver::ipopt, quiet());
 }
 }  // namespace
 
@@ -78,7 +78,7 @@ TEST(HonestStatus, CoarseStepIsAReflightFailure) {
 TEST(HonestStatus, CaseOneIsOptimalAndPricesNoDefects) {
   const io::MissionFile m = io::load_mission(case1());
   design::LaunchProblem p(m);
-  const auto o = design::optimize(p, "ipopt", quiet());
+  const auto o = design::optimize(p, design::Solver::ipopt, quiet());
   ASSERT_TRUE(design::accepted(o.status)) << o.status_reason;
   EXPECT_TRUE(o.reflown_constraints_hold);
   const auto s = trade::sensitivities(p, o);
@@ -94,7 +94,7 @@ TEST(HonestStatus, CaseOneIsOptimalAndPricesNoDefects) {
 TEST(WarmStart, HeavierPayloadFromCaseOneTakesFewerIterations) {
   const io::MissionFile base = io::load_mission(case1());
   design::LaunchProblem p(base);
-  const auto o = design::optimize(p, "ipopt", quiet());
+  const auto o = design::optimize(p, design::Solver::ipopt, quiet());
   ASSERT_TRUE(design::accepted(o.status));
   const nlohmann::json earlier = io::outcome_json(p, o);
 
@@ -105,7 +105,7 @@ TEST(WarmStart, HeavierPayloadFromCaseOneTakesFewerIterations) {
   EXPECT_GT(w.mapped, 10);
   design::LaunchProblem wp(w.mission);
   EXPECT_TRUE(std::isfinite(wp.objective(wp.initial_point())));
-  const auto warm = design::optimize(wp, "ipopt", quiet());
+  const auto warm = design::optimize(wp, design::Solver::ipopt, quiet());
   ASSERT_TRUE(design::accepted(warm.status)) << warm.status_reason;
   ASSERT_TRUE(design::accepted(cold.status)) << cold.status_reason;
   EXPECT_LT(warm.solve.iterations, cold.solve.iterations);

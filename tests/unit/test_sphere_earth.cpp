@@ -21,7 +21,7 @@ TEST(SphereEarth, CaseOneOptimisesOnASphere) {
   design::LaunchProblem p(m);
   design::SolverOptions so;
   so.verbose = false;
-  const auto o = design::optimize(p, "ipopt", so);
+  const auto o = design::optimize(p, design::Solver::ipopt, so);
   ASSERT_TRUE(design::accepted(o.status)) << o.status;
   EXPECT_TRUE(o.reflown_constraints_hold);
   // Pinned (measured 153,426 kg), and within 1 % of the WGS84 optimum (154,406 kg): the sphere of radius

@@ -47,7 +47,7 @@ void start_from(PosedMission& m, const OptimizationOutcome& o, const PosedMissio
   m.problem.structural_mass_max_factor = std::max(hi, 1.0);
 }
 
-ContinuationOutcome solve_with_continuation(const PosedMission& mission, const std::string& solver, const SolverOptions& options,
+ContinuationOutcome solve_with_continuation(const PosedMission& mission, Solver solver, const SolverOptions& options,
                                             const ContinuationOptions& copts) {
   ContinuationOutcome c;
   auto run = [&](const PosedMission& m, const std::string& what) {

@@ -41,7 +41,7 @@ struct ContinuationOptions {
   bool enabled = true;
 };
 
-ContinuationOutcome solve_with_continuation(const PosedMission& mission, const std::string& solver, const SolverOptions& options,
+ContinuationOutcome solve_with_continuation(const PosedMission& mission, Solver solver, const SolverOptions& options,
                                             const ContinuationOptions& continuation = {});
 
 struct Diagnosis;

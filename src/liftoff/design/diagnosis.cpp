@@ -98,7 +98,7 @@ std::vector<std::string> default_bound_warnings(const std::vector<BoundHold>& he
   return out;
 }
 
-std::optional<double> best_payload_kg(const PosedMission& mission, const std::string& solver, const SolverOptions& options,
+std::optional<double> best_payload_kg(const PosedMission& mission, Solver solver, const SolverOptions& options,
                                       std::string* status, OptimizationOutcome* outcome) {
   PosedMission m = mission;
   m.problem.objective = Objective::max_payload;
@@ -117,7 +117,7 @@ std::optional<double> best_payload_kg(const PosedMission& mission, const std::st
   return std::nullopt;
 }
 
-Diagnosis diagnose(const LaunchProblem& problem, const OptimizationOutcome& o, const std::string& solver,
+Diagnosis diagnose(const LaunchProblem& problem, const OptimizationOutcome& o, Solver solver,
                    const SolverOptions& options, bool solve_best_payload) {
   Diagnosis d;
   const Mission& m = problem.mission();

@@ -49,11 +49,11 @@ std::vector<std::string> default_bound_warnings(const std::vector<BoundHold>& he
 
 // The best payload of the vehicle as the file writes it (stages not sized) to the mission's orbit:
 // a max_payload solve from the program's guess. nullopt when that solve does not converge either.
-std::optional<double> best_payload_kg(const PosedMission& mission, const std::string& solver, const SolverOptions& options,
+std::optional<double> best_payload_kg(const PosedMission& mission, Solver solver, const SolverOptions& options,
                                       std::string* status = nullptr, OptimizationOutcome* outcome = nullptr);
 
 // The whole diagnosis; `solve_best_payload` runs the extra fixed-vehicle solve (skipped for max_payload).
-Diagnosis diagnose(const LaunchProblem& problem, const OptimizationOutcome& outcome, const std::string& solver,
+Diagnosis diagnose(const LaunchProblem& problem, const OptimizationOutcome& outcome, Solver solver,
                    const SolverOptions& options, bool solve_best_payload = true);
 
 }  // namespace liftoff::design

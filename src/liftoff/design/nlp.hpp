@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "liftoff/design/registry.hpp"
+
 namespace liftoff::design {
 
 class NlpProblem {
@@ -29,10 +31,7 @@ class NlpProblem {
   virtual std::string constraint_name(int i) const = 0;
 };
 
-// acceptable: IPOPT stopped at its "acceptable" tolerances (acceptable_tol), not the full ones.
-// stagnated: no progress for SolverOptions::stagnation_iterations (design/stagnation.hpp).
-enum class SolveStatus { optimal, acceptable, infeasible, iteration_limit, failed, stagnated };
-const char* to_string(SolveStatus s);
+// SolveStatus and Solver, with their names: design/registry.hpp.
 
 struct SolverOptions {
   int max_iterations = 300;
@@ -50,7 +49,7 @@ struct SolveResult {
   double max_violation = 0.0;  // scaled
   int iterations = 0;
   int evaluations = 0;
-  std::string solver;
+  Solver solver = Solver::ipopt;
   std::string message;
   // Multipliers at the solution (solver's sign convention: IPOPT's lambda of
   // L = f + lambda^T g + z_U^T x - z_L^T x in scaled units; SLSQP: empty).
@@ -63,6 +62,6 @@ double max_violation(const Eigen::VectorXd& g, const Eigen::VectorXd& lo, const 
 
 SolveResult solve_ipopt(NlpProblem& problem, const SolverOptions& options);
 SolveResult solve_slsqp(NlpProblem& problem, const SolverOptions& options);
-SolveResult solve(NlpProblem& problem, const std::string& solver, const SolverOptions& options);
+SolveResult solve(NlpProblem& problem, Solver solver, const SolverOptions& options);
 
 }  // namespace liftoff::design

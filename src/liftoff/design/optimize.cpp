@@ -48,7 +48,7 @@ bool within(double v, double lo, double hi, double tol) { return v >= lo - tol &
 
 }  // namespace
 
-OptimizationOutcome optimize(LaunchProblem& problem, const std::string& solver, const SolverOptions& options) {
+OptimizationOutcome optimize(LaunchProblem& problem, Solver solver, const SolverOptions& options) {
   OptimizationOutcome out;
   const auto t0 = std::chrono::steady_clock::now();
   SolverOptions so = options;

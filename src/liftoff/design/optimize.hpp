@@ -32,6 +32,6 @@ struct OptimizationOutcome {
   std::vector<std::string> violated;
 };
 
-OptimizationOutcome optimize(LaunchProblem& problem, const std::string& solver, const SolverOptions& options);
+OptimizationOutcome optimize(LaunchProblem& problem, Solver solver, const SolverOptions& options);
 
 }  // namespace liftoff::design

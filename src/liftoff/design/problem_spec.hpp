@@ -9,16 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "liftoff/design/registry.hpp"
 #include "liftoff/outputs/engineering_checks.hpp"
 #include "liftoff/safety/safety_spec.hpp"
 
 namespace liftoff::design {
-
-enum class Objective {
-  min_liftoff_mass,  // eq. 21 (minimise m_lift-off / m_PL for a given payload)
-  max_payload,       // fixed vehicle: maximise the payload mass
-  max_final_mass     // fixed vehicle: maximise the mass at cut-off (free cut-off time)
-};
 
 struct Bound {
   double lower = -std::numeric_limits<double>::infinity();
@@ -54,12 +49,6 @@ struct ImpactConstraint {
   Bound longitude_rad;   // [rad]
 };
 
-// How the flight becomes an NLP (docs/architecture.md, "Transcriptions").
-enum class Transcription {
-  single_shooting,   // one flight from lift-off; only masses, durations and angles are variables
-  multiple_shooting  // the flight cut into segments whose start states are variables too
-};
-
 struct ProblemSpec {
   bool present = false;
   Objective objective = Objective::min_liftoff_mass;
@@ -89,7 +78,7 @@ struct ProblemSpec {
   std::optional<double> max_axial_acceleration_m_s2;
   std::vector<ImpactConstraint> impacts;
   bool launch_southward = false;               // initial-guess azimuth: the southbound solution
-  std::string solver = "ipopt";
+  Solver solver = Solver::ipopt;
   int max_iterations = 300;
   double tolerance = 1e-7;
   safety::SafetySpec safety;  // drop-zone polygons, IIP keep-out zones, dispersions (io/zones_file)

@@ -151,7 +151,7 @@ SolveResult solve_ipopt(NlpProblem& problem, const SolverOptions& options) {
   app->Options()->SetStringValue("mu_strategy", "adaptive");
   app->Options()->SetStringValue("nlp_scaling_method", "none");  // the problem scales itself
   SolveResult r;
-  r.solver = "ipopt";
+  r.solver = Solver::ipopt;
   for (const auto& [key, value] : options.ipopt_options)
     if (!set_option(*app->Options(), key, value)) {
       r.message = fmt::format("IPOPT refused the option {}: {}", key, value);

@@ -111,7 +111,7 @@ SolveResult solve_slsqp(NlpProblem& problem, const SolverOptions& options) {
   std::vector<double> x(x0.data(), x0.data() + n);
   double f = 0.0;
   SolveResult r;
-  r.solver = "slsqp";
+  r.solver = Solver::slsqp;
   nlopt::result res = nlopt::FAILURE;
   try {
     res = opt.optimize(x, f);

@@ -10,7 +10,7 @@ bool accepted(const std::string& status) { return status == "optimal" || status 
 
 void set_status(OptimizationOutcome& out) {
   const SolveStatus s = out.solve.status;
-  out.status = to_string(s);
+  out.status = std::string(name_of(s));
   out.status_reason.clear();
   if (!out.flight.ok()) {
     out.status = "failed";

@@ -149,7 +149,7 @@ nlohmann::json flight_json(const flight::FlightResult<double>& fr, const Mission
                       {"apogee_altitude_m", finite_or_null(el.apogee_radius_m - a)},
                       {"latitude_deg", st.latitude_rad / kDeg}, {"longitude_deg", st.longitude_rad / kDeg},
                       {"mass_kg", f.mass_kg}};
-  add_provenance(j, m, "");  // schema_version, program, mission_file (io/provenance)
+  add_provenance(j, m, std::nullopt);  // schema_version, program, mission_file (io/provenance)
   return j;
 }
 

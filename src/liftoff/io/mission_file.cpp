@@ -506,10 +506,8 @@ void parse_optimize(const YamlReader& rd, const YAML::Node& n, MissionFile& m) {
   p.present = true;
   if (rd.has(n, "objective")) {
     const std::string o = rd.string(n, path, "objective");
-    if (o == "min_liftoff_mass") p.objective = design::Objective::min_liftoff_mass;
-    else if (o == "max_payload") p.objective = design::Objective::max_payload;
-    else if (o == "max_final_mass") p.objective = design::Objective::max_final_mass;
-    else rd.fail(n["objective"], path + ".objective", fmt::format("unknown objective '{}' (min_liftoff_mass, max_payload, max_final_mass)", o));
+    if (const auto e = design::parse_name<design::Objective>(o)) p.objective = *e;
+    else rd.fail(n["objective"], path + ".objective", fmt::format("unknown objective '{}' ({})", o, design::name_list<design::Objective>()));
   }
   if (rd.has(n, "size")) {
     rd.require_sequence(n["size"], path + ".size", limits::max_elements);
@@ -537,8 +535,9 @@ void parse_optimize(const YamlReader& rd, const YAML::Node& n, MissionFile& m) {
     p.structural_mass_max_factor = f[1];
   }
   if (rd.has(n, "solver")) {
-    p.solver = rd.string(n, path, "solver");
-    if (p.solver != "ipopt" && p.solver != "slsqp") rd.fail(n["solver"], path + ".solver", "must be ipopt or slsqp");
+    const auto s = design::parse_name<design::Solver>(rd.string(n, path, "solver"));
+    if (!s) rd.fail(n["solver"], path + ".solver", "must be " + design::name_list<design::Solver>());
+    p.solver = *s;
   }
   if (rd.has(n, "max_iterations")) {
     p.max_iterations = rd.integer(n, path, "max_iterations");

@@ -24,9 +24,8 @@ void parse_optimize_settings(const YamlReader& rd, const YAML::Node& n, MissionF
   if (rd.has(n, "transcription")) {
     const std::string t = rd.string(n, path, "transcription");
     p.transcription_given = true;
-    if (t == "multiple_shooting") p.transcription = design::Transcription::multiple_shooting;
-    else if (t == "single_shooting") p.transcription = design::Transcription::single_shooting;
-    else rd.fail(n["transcription"], path + ".transcription", fmt::format("unknown transcription '{}' (multiple_shooting or single_shooting)", t));
+    if (const auto e = design::parse_name<design::Transcription>(t)) p.transcription = *e;
+    else rd.fail(n["transcription"], path + ".transcription", fmt::format("unknown transcription '{}' ({})", t, design::name_list<design::Transcription>()));
   }
   if (rd.has(n, "gravity_turn_start")) {
     const std::string g = rd.string(n, path, "gravity_turn_start");

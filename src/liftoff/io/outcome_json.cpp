@@ -31,8 +31,7 @@ nlohmann::json outcome_json(const design::LaunchProblem& problem, const design::
   nlohmann::json j = flight_json(o.flight, m, o.inputs);
   j["status"] = o.status;
   j["status_reason"] = o.status_reason;
-  j["objective"] = problem.spec().objective == design::Objective::min_liftoff_mass ? "min_liftoff_mass"
-                   : problem.spec().objective == design::Objective::max_payload ? "max_payload" : "max_final_mass";
+  j["objective"] = design::name_of(problem.spec().objective);
   auto unit = [](const std::string& name, double v) -> nlohmann::json {
     if (!std::isfinite(v)) return nullptr;
     return name.find("[rad]") != std::string::npos ? v / kDeg : v;
@@ -53,8 +52,8 @@ nlohmann::json outcome_json(const design::LaunchProblem& problem, const design::
                                 {"reflown_satisfied", c.reflown_satisfied}});
   }
   j["violated_constraints"] = o.violated;
-  j["solver"] = {{"name", o.solve.solver}, {"status", design::to_string(o.solve.status)}, 
-                 {"transcription", problem.transcription() == design::Transcription::multiple_shooting ? "multiple_shooting" : "single_shooting"},
+  j["solver"] = {{"name", design::name_of(o.solve.solver)}, {"status", design::name_of(o.solve.status)},
+                 {"transcription", design::name_of(problem.transcription())},
                  {"segments", problem.num_segments()}, {"iterations", o.solve.iterations}, {"evaluations", problem.evaluations()},
                  {"wall_time_s", o.wall_time_s}, {"message", o.solve.message},
                  {"max_scaled_violation", o.solve.max_violation}};

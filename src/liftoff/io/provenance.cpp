@@ -26,30 +26,32 @@ std::string sha256_hex(std::string_view bytes) {
   return hex;
 }
 
-std::string solver_version(const std::string& solver) {
-  if (solver == "ipopt") return IPOPT_VERSION;
-  if (solver == "slsqp") {
-    int major = 0, minor = 0, bugfix = 0;
-    nlopt::version(major, minor, bugfix);
-    return fmt::format("{}.{}.{}", major, minor, bugfix);
+std::string solver_version(design::Solver solver) {
+  switch (solver) {
+    case design::Solver::ipopt: return IPOPT_VERSION;
+    case design::Solver::slsqp: {
+      int major = 0, minor = 0, bugfix = 0;
+      nlopt::version(major, minor, bugfix);
+      return fmt::format("{}.{}.{}", major, minor, bugfix);
+    }
   }
   return "";
 }
 
 std::string version_text() {
   return fmt::format("liftoff {}\nresult schema_version {}\nIPOPT {} (solver ipopt)\nNLopt {} (solver slsqp)",
-                     kProgramVersion, kResultSchemaVersion, solver_version("ipopt"), solver_version("slsqp"));
+                     kProgramVersion, kResultSchemaVersion, solver_version(design::Solver::ipopt), solver_version(design::Solver::slsqp));
 }
 
-void add_provenance(nlohmann::json& result, const Mission& mission, const std::string& solver) {
+void add_provenance(nlohmann::json& result, const Mission& mission, std::optional<design::Solver> solver) {
   result["schema_version"] = kResultSchemaVersion;
   result["program"] = {{"name", "liftoff"}, {"version", kProgramVersion}};
   result["mission_file"] = {{"path", mission.source_file},
                             {"sha256", mission.source_sha256.empty() ? nlohmann::json(nullptr)
                                                                      : nlohmann::json(mission.source_sha256)}};
-  if (!solver.empty()) {
-    result["solver"]["name"] = solver;
-    result["solver"]["version"] = solver_version(solver);
+  if (solver) {
+    result["solver"]["name"] = design::name_of(*solver);
+    result["solver"]["version"] = solver_version(*solver);
   }
 }
 

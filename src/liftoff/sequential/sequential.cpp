@@ -135,7 +135,7 @@ SequentialResult run(const design::PosedMission& mission, const SequentialOption
   so.max_iterations = opt.inner_max_iterations > 0 ? opt.inner_max_iterations : mission.problem.max_iterations;
   so.tolerance = mission.problem.tolerance;
   so.verbose = opt.inner_verbose;
-  const std::string solver = opt.solver.empty() ? mission.problem.solver : opt.solver;
+  const design::Solver solver = opt.solver.value_or(mission.problem.solver);
 
   auto stop = [&](int it, const char* status, const char* step, const std::string& cause) {
     res.status = status;

@@ -7,6 +7,7 @@
 // The update rule, the fairing booking and the loss definition are documented in docs/sequential.md.
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,7 @@ struct SequentialOptions {
   double min_relaxation = 0.1;       // the adaptive w never goes below this
   int enlargements = 3;              // a trajectory step that fails is retried with a larger vehicle this often
   double enlargement_fraction = 0.05; // enlargement j adds 2^(j-1) times this fraction of dv_k* to every stage's loss
-  std::string solver;                // empty: the mission's
+  std::optional<design::Solver> solver;  // none: the mission's
   int inner_max_iterations = 0;      // 0: the mission's
   bool verbose = false;              // one line per iteration on stderr
   bool inner_verbose = false;        // the solver's iteration log of every trajectory optimisation

@@ -29,7 +29,7 @@ Attempt attempt(const io::MissionFile& m, const Eigen::VectorXd* warm, const Poi
     so.max_iterations = o.max_iterations > 0 ? o.max_iterations : m.problem.max_iterations;
     so.tolerance = m.problem.tolerance;
     so.verbose = false;
-    const std::string solver = o.solver.empty() ? m.problem.solver : o.solver;
+    const design::Solver solver = o.solver.value_or(m.problem.solver);
     const auto outcome = design::optimize(problem, solver, so);
     nlohmann::json result = io::outcome_json(problem, outcome);
     result["sensitivities"] = sensitivities_json(problem, outcome);

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,7 @@ io::MissionFile mission_with(const YAML::Node& root, const std::string& file, co
                      const std::vector<double>& values);
 
 struct PointOptions {
-  std::string solver;      // empty: the mission's
+  std::optional<design::Solver> solver;  // none: the mission's
   int max_iterations = 0;  // 0: the mission's
 };
 

@@ -221,9 +221,13 @@ std::string sweep_csv(const SweepPlan& plan, const std::vector<PointResult>& res
     };
     std::string objective_kg;
     const std::string objective = at(j, "objective").is_string() ? at(j, "objective").get<std::string>() : "";
-    if (objective == "min_liftoff_mass") objective_kg = number_field(at(j, "liftoff_mass_kg"));
-    else if (objective == "max_payload") objective_kg = number_field(at(j, "payload_mass_kg"));
-    else if (objective == "max_final_mass") objective_kg = number_field(at(orbit, "mass_kg"));
+    if (const auto e = design::parse_name<design::Objective>(objective)) {
+      switch (*e) {
+        case design::Objective::min_liftoff_mass: objective_kg = number_field(at(j, "liftoff_mass_kg")); break;
+        case design::Objective::max_payload: objective_kg = number_field(at(j, "payload_mass_kg")); break;
+        case design::Objective::max_final_mass: objective_kg = number_field(at(orbit, "mass_kg")); break;
+      }
+    }
     std::string binding;
     for (const auto& s : at(j, "sensitivities").is_array() ? j["sensitivities"] : nlohmann::json::array())
       if (s["kind"] == "limit") binding += (binding.empty() ? "" : "; ") + s["constraint"].get<std::string>();
