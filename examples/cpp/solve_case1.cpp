@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
     options.max_iterations = mission.problem.max_iterations;
     options.tolerance = mission.problem.tolerance;
     options.verbose = false;
-    const auto outcome = liftoff::design::optimize(problem, "ipopt", options);
+    const auto outcome = liftoff::design::optimize(problem, liftoff::design::Solver::ipopt, options);
     const auto result = liftoff::io::outcome_json(problem, outcome);
     std::printf("status %s\nliftoff_mass_kg %.1f\nperigee_altitude_km %.3f\n", outcome.status.c_str(),
                 result.at("liftoff_mass_kg").get<double>(),
