@@ -24,7 +24,7 @@ bool warm_start(design::LaunchProblem& problem, const Eigen::VectorXd& x, const 
 
 // One solve of `m`, from `start` when given (and of the same layout), else from the program's guess.
 void solve_once(const design::PosedMission& m, const Eigen::VectorXd* x, const std::vector<std::string>* names,
-                const std::string& solver, const design::SolverOptions& so, TrajectoryStep& step, bool* warm) {
+                design::Solver solver, const design::SolverOptions& so, TrajectoryStep& step, bool* warm) {
   step.threw.clear();
   try {
     auto problem = std::make_shared<design::LaunchProblem>(m);
@@ -54,7 +54,7 @@ Anchor TrajectoryStep::anchor() const {
 }
 
 TrajectoryStep solve_trajectory(const design::PosedMission& vehicle, const Anchor* anchor, const std::function<const Anchor*()>& fallback,
-                                const std::string& solver, const design::SolverOptions& so, int continuation_steps) {
+                                design::Solver solver, const design::SolverOptions& so, int continuation_steps) {
   TrajectoryStep step;
   // 1. Warm start from the last vehicle that flew.
   bool tried_warm = false;
@@ -103,7 +103,7 @@ TrajectoryStep solve_trajectory(const design::PosedMission& vehicle, const Ancho
   return step;
 }
 
-std::unique_ptr<Anchor> solve_anchor(const design::PosedMission& vehicle, const std::string& solver, const design::SolverOptions& so) {
+std::unique_ptr<Anchor> solve_anchor(const design::PosedMission& vehicle, design::Solver solver, const design::SolverOptions& so) {
   TrajectoryStep step;
   solve_once(vehicle, nullptr, nullptr, solver, so, step, nullptr);
   if (!step.ok()) return nullptr;

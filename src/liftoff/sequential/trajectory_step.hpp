@@ -40,10 +40,10 @@ struct TrajectoryStep {
 // `anchor`: the last vehicle that flew (the previous iteration's), or null. `fallback`: the anchor of the
 // continuation when there is none (e.g. the file's vehicle solved on demand); called only when needed.
 TrajectoryStep solve_trajectory(const design::PosedMission& vehicle, const Anchor* anchor, const std::function<const Anchor*()>& fallback,
-                                const std::string& solver, const design::SolverOptions& options,
+                                design::Solver solver, const design::SolverOptions& options,
                                 int continuation_steps = 4);
 
 // The max-payload optimum of `vehicle` from the program's first guess (no warm start); null if not accepted.
-std::unique_ptr<Anchor> solve_anchor(const design::PosedMission& vehicle, const std::string& solver, const design::SolverOptions& options);
+std::unique_ptr<Anchor> solve_anchor(const design::PosedMission& vehicle, design::Solver solver, const design::SolverOptions& options);
 
 }  // namespace liftoff::sequential
