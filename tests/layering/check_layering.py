@@ -46,10 +46,10 @@ def violations(graph, root):
             out.append(f"{folder.name}/: a module folder without a library target in src/CMakeLists.txt")
             continue
         allowed = below(graph, folder.name) | {folder.name}
-        for f in sorted(folder.iterdir()):
+        for f in sorted(folder.rglob("*")):
             if f.suffix not in (".hpp", ".cpp"):
                 continue
-            rel = f"{folder.name}/{f.name}"
+            rel = f"{folder.name}/{f.relative_to(folder).as_posix()}"
             text = f.read_text()
             for m in INCLUDE.finditer(text):
                 target, header = m.group(1), m.group(2)

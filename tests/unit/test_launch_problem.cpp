@@ -29,7 +29,7 @@ void check_jacobian(const char* file, design::Transcription t) {
   for (std::size_t k = 0; k < rows.size(); ++k) pattern.insert({rows[k], cols[k]});
   const int n = p.num_variables();
   int q_rows = 0;
-  for (const auto& c : p.constraint_list()) q_rows += c.kind == design::ConstraintKind::dynamic_pressure;
+  for (const auto& c : p.constraint_list()) q_rows += c.group == "max dynamic pressure [Pa]";
   if (std::string(file) == "kslv2-case2.yaml") {
     EXPECT_GT(q_rows, 50) << tn;  // the q rows are in the check
   }

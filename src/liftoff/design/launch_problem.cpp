@@ -1,4 +1,5 @@
 #include "liftoff/design/launch_problem.hpp"
+#include "liftoff/design/constraints/registry.hpp"
 
 #include <fmt/format.h>
 
@@ -7,15 +8,10 @@
 
 #include "liftoff/earth/frames.hpp"
 #include "liftoff/flight/simulate.hpp"
-#include "liftoff/outputs/flight_status.hpp"
-#include "liftoff/outputs/orbital_elements.hpp"
-#include "liftoff/safety/range_constraints.hpp"
 
 namespace liftoff::design {
 namespace {
 
-constexpr double kDeg = constants::deg;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 template <class T>
 T seeded(double value, int n, int i) {
@@ -105,113 +101,9 @@ LaunchProblem::LaunchProblem(const Mission& m) : mission_(m) {
   }
 
   required_samples_ = first.samples.size();
-  // Orbit insertion (eq. 24) and element constraints.
-  const OrbitTarget& o = spec.orbit;
-  auto eq = [&](ConstraintKind k, double target, double scale, const char* name) {
-    cons_.push_back({k, 0, scale, target, target, name, "orbit"});
-  };
-  if (o.altitude_m) eq(ConstraintKind::altitude, *o.altitude_m, 1e3, "orbit altitude [m]");
-  if (o.flight_path_angle_rad) eq(ConstraintKind::flight_path_angle, *o.flight_path_angle_rad, kDeg, "orbit flight-path angle [rad]");
-  if (o.inertial_speed_m_s) eq(ConstraintKind::inertial_speed, *o.inertial_speed_m_s, 10.0, "orbit inertial speed [m/s]");
-  if (o.circular_speed) eq(ConstraintKind::circular_speed, 0.0, 10.0, "orbit speed - circular speed [m/s]");
-  if (o.inclination_rad) eq(ConstraintKind::inclination, *o.inclination_rad, kDeg, "orbit inclination [rad]");
-  if (o.semi_major_axis_m) eq(ConstraintKind::semi_major_axis, *o.semi_major_axis_m, 1e3, "orbit semi-major axis [m]");
-  if (o.eccentricity) eq(ConstraintKind::eccentricity, *o.eccentricity, 1e-3, "orbit eccentricity");
-  if (o.raan_rad) eq(ConstraintKind::raan, *o.raan_rad, kDeg, "orbit RAAN [rad]");
-  if (o.argument_of_perigee_rad) eq(ConstraintKind::argument_of_perigee, *o.argument_of_perigee_rad, kDeg, "orbit argument of perigee [rad]");
-  if (o.perigee_altitude_m) eq(ConstraintKind::perigee_altitude, *o.perigee_altitude_m, 1e3, "orbit perigee altitude [m]");
-  if (o.apogee_altitude_m) eq(ConstraintKind::apogee_altitude, *o.apogee_altitude_m, 1e3, "orbit apogee altitude [m]");
-
-  // Path constraints on every integration sample of the atmospheric phases (eq. 26):
-  // each one smooth, where a single max() would not be.
-  std::vector<int> atmospheric;
-  for (std::size_t i = 0; i < first.samples.size(); ++i) {
-    const int p = first.samples[i].phase;
-    if (value_of(first.phases[p].start.r_eci.norm()) - m.earth.equatorial_radius_m < 150e3) atmospheric.push_back(int(i));
-  }
-  if (spec.max_dynamic_pressure_Pa)
-    for (int i : atmospheric)
-      cons_.push_back({ConstraintKind::dynamic_pressure, i, *spec.max_dynamic_pressure_Pa, -kInf, *spec.max_dynamic_pressure_Pa,
-                       fmt::format("dynamic pressure at sample {} [Pa]", i), "max dynamic pressure [Pa]"});
-  if (spec.max_q_alpha_Pa_rad)
-    for (int i : atmospheric)
-      cons_.push_back({ConstraintKind::q_alpha, i, *spec.max_q_alpha_Pa_rad, -kInf, *spec.max_q_alpha_Pa_rad,
-                       fmt::format("q alpha at sample {} [Pa rad]", i), "max q alpha [Pa rad]"});
-  if (spec.max_axial_acceleration_m_s2)
-    for (std::size_t i = 0; i < first.samples.size(); ++i)
-      cons_.push_back({ConstraintKind::axial_acceleration, int(i), *spec.max_axial_acceleration_m_s2, -kInf,
-                       *spec.max_axial_acceleration_m_s2, fmt::format("axial acceleration at sample {} [m/s^2]", i),
-                       "max axial acceleration [m/s^2]"});
-
-  // Impact points of separated objects at their separation (eqs. 27-28).
-  for (const ImpactConstraint& ic : spec.impacts) {
-    int ev = -1;
-    for (std::size_t k = 0; k < first.events.size(); ++k)
-      if (first.events[k].object == ic.object) ev = int(k);
-    if (ev < 0) throw std::invalid_argument(fmt::format("{}: optimize.impact_points: '{}' is never separated in the flight sequence", m.source_file, ic.object));
-    if (ic.latitude_rad.is_set())
-      cons_.push_back({ConstraintKind::iip_latitude, ev, kDeg, ic.latitude_rad.lower, ic.latitude_rad.upper,
-                       fmt::format("IIP latitude of {} [rad]", ic.object), ""});
-    if (ic.longitude_rad.is_set()) {
-      // A box with min > max runs east across 180 deg; longitudes are compared near the box's
-      // centre (or its one finite bound), so neither case has a jump at the antimeridian.
-      double lo = ic.longitude_rad.lower, hi = ic.longitude_rad.upper;
-      if (std::isfinite(lo) && std::isfinite(hi) && lo > hi) hi += 2.0 * constants::pi;
-      const double centre = std::isfinite(lo) && std::isfinite(hi) ? 0.5 * (lo + hi) : std::isfinite(lo) ? lo : hi;
-      cons_.push_back({ConstraintKind::iip_longitude, ev, kDeg, lo, hi, fmt::format("IIP longitude of {} [rad]", ic.object), "",
-                       0, centre});
-    }
-  }
-  // Continuous attitude into a gravity turn: the steered phase before it ends with the thrust along
-  // the air-relative velocity (pitch and yaw of v_rel at its last sample), so alpha = 0 on both sides.
-  if (spec.align_gravity_turn_start)
-    for (std::size_t p = 0; p + 1 < m.phases.size(); ++p) {
-      if (m.phases[p].steering.kind != flight::SteeringKind::pitch_yaw ||
-          m.phases[p + 1].steering.kind != flight::SteeringKind::gravity_turn) continue;
-      int last = -1;
-      for (std::size_t i = 0; i < first.samples.size(); ++i)
-        if (first.samples[i].phase == int(p)) last = int(i);
-      if (last < 0) continue;
-      for (int c = 0; c < 2; ++c)
-        cons_.push_back({ConstraintKind::gravity_turn_alignment, last, kDeg, 0.0, 0.0,
-                         fmt::format("{} of thrust vs air-relative velocity at the end of {} [rad]", c ? "yaw" : "pitch",
-                                     m.phases[p].name), "", c});
-    }
-  // Polygon drop zones (signed distance of the IIP at separation, >= 0 inside) and keep-out zones
-  // for the IIP at every sample of the chosen phases (docs/range-safety.md).
-  for (std::size_t z = 0; z < m.safety.drop_zones.size(); ++z) {
-    const auto& dz = m.safety.drop_zones[z];
-    int ev = -1;
-    for (std::size_t k = 0; k < first.events.size(); ++k)
-      if (first.events[k].object == dz.object) ev = int(k);
-    if (ev < 0) throw std::invalid_argument(fmt::format("{}: optimize.impact_points: '{}' is never separated in the flight sequence", m.source_file, dz.object));
-    cons_.push_back({ConstraintKind::iip_zone, ev, kDeg, 0.0, kInf, fmt::format("IIP inside the drop zone of {} [rad]", dz.object), "",
-                     int(z)});
-  }
-  for (std::size_t z = 0; z < m.safety.keep_out.size(); ++z) {
-    const auto& k = m.safety.keep_out[z];
-    const std::string group = fmt::format("IIP outside keep-out '{}' [rad]", k.zone.name);
-    for (std::size_t i = 0; i < first.samples.size(); ++i)
-      if (safety::applies_to(k, first.samples[i].phase))
-        cons_.push_back({ConstraintKind::iip_keep_out, int(i), kDeg, 0.0, kInf,
-                         fmt::format("IIP outside keep-out '{}' at sample {} [rad]", k.zone.name, i), group, int(z)});
-  }
-  // Burnout phases must keep a positive duration; free phases must not burn more than there is.
-  for (std::size_t p = 0; p < m.phases.size(); ++p) {
-    const auto& ph = m.phases[p];
-    if (ph.duration_kind == flight::DurationKind::burnout)
-      cons_.push_back({ConstraintKind::phase_duration, int(p), 100.0, 1.0, kInf, fmt::format("duration of {} [s]", ph.name), ""});
-    if (ph.duration_kind == flight::DurationKind::free)
-      for (int e : ph.burning)
-        cons_.push_back({ConstraintKind::propellant_remaining, e, 1e3, 0.0, kInf,
-                         fmt::format("propellant left in {} [kg]", m.vehicle.elements[e].name), ""});
-  }
-  // Continuity of the segments (multiple shooting), scaled like the orbit rows.
-  for (int k = 1; k < num_segments(); ++k)
-    for (int c = 0; c < 6; ++c)
-      cons_.push_back({ConstraintKind::defect, k, start_scales_[c], 0.0, 0.0,
-                       fmt::format("continuity {} {} at segment {} [{}]", c < 3 ? "r" : "v", "xyz"[c % 3], k, c < 3 ? "m" : "m/s"),
-                       c < 3 ? "continuity defect, position [m]" : "continuity defect, velocity [m/s]", c});
+  // The rows of every constraint family, in the registry's order (design/constraints/).
+  const DeclareContext ctx{m, spec, first, vars_, num_segments(), first_state_var_, start_scales_};
+  for (const ConstraintFamily* family : constraint_families()) family->declare(ctx, cons_);
   build_structure(first);
   switch (spec.objective) {
     case Objective::min_liftoff_mass: objective_scale_ = value_of(first.liftoff_mass_kg); break;
@@ -258,103 +150,10 @@ flight::FlightInputs<double> LaunchProblem::inputs_at(const Eigen::VectorXd& x) 
 template <class T>
 void LaunchProblem::evaluate(const flight::FlightResult<T>& fr, const flight::FlightInputs<T>& in, T& objective,
                              std::vector<T>& g) const {
-  using std::asin; using std::sqrt;
   const auto& m = mission_;
-  const Vec3<T>& r = fr.final.r_eci;
-  const Vec3<T>& v = fr.final.v_eci;
-  std::optional<outputs::OrbitalElements<T>> elements;
-  auto el = [&]() -> const outputs::OrbitalElements<T>& {
-    if (!elements) elements = outputs::orbital_elements(r, v, m.earth.gm_m3_s2);
-    return *elements;
-  };
-  std::vector<std::optional<std::optional<outputs::ImpactPoint<T>>>> iips(fr.events.size());
-  auto iip = [&](int k) -> const std::optional<outputs::ImpactPoint<T>>& {
-    if (!iips[k]) {
-      const auto& s = fr.events[k].state;
-      iips[k] = outputs::impact_point_of(s.r_eci, s.v_eci, s.time_s, m.earth);
-    }
-    return *iips[k];
-  };
+  const EvalContext<T> ctx(m, fr, in, starts_);
   g.assign(cons_.size(), T(0.0));
-  for (std::size_t i = 0; i < cons_.size(); ++i) {
-    const Constraint& c = cons_[i];
-    T val(0.0);
-    switch (c.kind) {
-      case ConstraintKind::altitude:
-        val = earth::geodetic_from_ecef(earth::ecef_from_eci(r, fr.final.time_s, m.earth), m.earth).altitude_m; break;
-      case ConstraintKind::flight_path_angle: val = asin(r.dot(v) / (r.norm() * v.norm())); break;
-      case ConstraintKind::inertial_speed: val = v.norm(); break;
-      case ConstraintKind::circular_speed: val = v.norm() - sqrt(m.earth.gm_m3_s2 / r.norm()); break;
-      case ConstraintKind::inclination: val = outputs::inclination(r, v); break;
-      case ConstraintKind::semi_major_axis: val = el().semi_major_axis_m; break;
-      case ConstraintKind::eccentricity: val = el().eccentricity; break;
-      case ConstraintKind::raan: val = el().raan_rad; break;
-      case ConstraintKind::argument_of_perigee: val = el().argument_of_perigee_rad; break;
-      case ConstraintKind::perigee_altitude: val = el().perigee_radius_m - m.earth.equatorial_radius_m; break;
-      case ConstraintKind::apogee_altitude: val = el().apogee_radius_m - m.earth.equatorial_radius_m; break;
-      case ConstraintKind::dynamic_pressure: val = fr.samples.at(c.index).dynamic_pressure_Pa; break;
-      case ConstraintKind::q_alpha: val = fr.samples.at(c.index).dynamic_pressure_Pa * fr.samples.at(c.index).alpha_rad; break;
-      case ConstraintKind::axial_acceleration: val = fr.samples.at(c.index).axial_acceleration_m_s2; break;
-      case ConstraintKind::iip_latitude:
-      case ConstraintKind::iip_longitude: {
-        const auto& p = iip(c.index);
-        // No impact (the object would orbit): far outside any bound, so the row reads violated.
-        if (!p) val = T(c.kind == ConstraintKind::iip_latitude ? 10.0 : 10.0);
-        else if (c.kind == ConstraintKind::iip_latitude) val = p->latitude_rad;
-        else {
-          using std::atan2; using std::cos; using std::sin;
-          const T d = p->longitude_rad - c.centre_rad;
-          val = c.centre_rad + atan2(sin(d), cos(d));  // within pi of the centre
-        }
-        break;
-      }
-      case ConstraintKind::gravity_turn_alignment: {
-        using std::asin; using std::atan2; using std::cos; using std::sin;
-        const auto& s = fr.samples.at(c.index);
-        const Vec3<T> v_rel = earth::relative_velocity_eci(s.r_eci, s.v_eci, m.earth);
-        const auto local = earth::geocentric_enu_basis(s.r_eci);
-        if (c.component == 0) {
-          val = s.pitch_rad - asin(local.up.dot(v_rel) / v_rel.norm());
-        } else {
-          const T d = s.yaw_rad - atan2(local.east.dot(v_rel), local.north.dot(v_rel));
-          val = atan2(sin(d), cos(d));
-        }
-        break;
-      }
-      case ConstraintKind::iip_zone: {
-        const auto& p = iip(c.index);
-        val = p ? safety::zone_margin_rad(*p, m.safety.drop_zones[c.component].zone) : T(safety::kNoImpactZoneMargin_rad);
-        break;
-      }
-      case ConstraintKind::iip_keep_out: {
-        const auto& s = fr.samples.at(c.index);
-        val = safety::corridor_margin_rad(s.r_eci, s.v_eci, s.time_s, m.safety.keep_out[c.component], m.earth);
-        break;
-      }
-      case ConstraintKind::propellant_remaining: {
-        const auto& e = m.vehicle.elements[c.index];
-        val = e.propellant_mass_kg(in.structural_mass_kg[c.index]);
-        if (fr.consumed_kg.size() > std::size_t(c.index)) {
-          val -= fr.consumed_kg[c.index];  // follows thrust profiles (docs/models/thrust-profile.md)
-        } else {
-          for (std::size_t p = 0; p < fr.phases.size(); ++p)
-            for (int b : m.phases[p].burning)
-              if (b == c.index) val -= fr.mass_flow_kg_s.at(c.index) * fr.phases[p].duration_s;  // sized engines (issue 11)
-        }
-        break;
-      }
-      case ConstraintKind::phase_duration: val = fr.phases.at(c.index).duration_s; break;
-      case ConstraintKind::defect: {
-        // A continuous flight (no segments) has no defects.
-        const auto& sg = fr.segments;
-        if (std::size_t(c.index) > sg.end_r_eci.size()) break;
-        const T end = c.component < 3 ? sg.end_r_eci[c.index - 1](c.component) : sg.end_v_eci[c.index - 1](c.component - 3);
-        val = end - starts_[c.index](c.component);
-        break;
-      }
-    }
-    g[i] = val / c.scale;
-  }
+  for (std::size_t i = 0; i < cons_.size(); ++i) g[i] = cons_[i].family->value(cons_[i], ctx) / cons_[i].scale;
   switch (m.problem.objective) {
     case Objective::min_liftoff_mass: objective = fr.liftoff_mass_kg / objective_scale_; break;
     case Objective::max_payload: objective = -in.payload_mass_kg / objective_scale_; break;
@@ -414,8 +213,7 @@ void LaunchProblem::ensure_derivatives(const Eigen::VectorXd& x) {
   for (std::size_t i = 0; i < g.size(); ++i) {
     deriv(g[i], shooting_ ? row_segment_[i] : -1, jac_.data() + i, int(g.size()));
     const Constraint& c = cons_[i];
-    if (c.kind == ConstraintKind::defect)
-      jac_(i, first_state_var_ + 6 * (c.index - 1) + c.component) -= vars_[first_state_var_ + 6 * (c.index - 1) + c.component].scale / c.scale;
+    if (c.linear_variable >= 0) jac_(i, c.linear_variable) += c.linear_coefficient;
     g_val_(i) = g[i].value();
   }
   f_val_ = f.value();
@@ -538,26 +336,19 @@ void LaunchProblem::build_structure(const flight::FlightResult<double>& first) {
   row_segment_.assign(mrows, last);
   for (int i = 0; i < mrows; ++i) {
     const Constraint& c = cons_[i];
-    switch (c.kind) {
-      case ConstraintKind::dynamic_pressure:
-      case ConstraintKind::q_alpha:
-      case ConstraintKind::axial_acceleration:
-      case ConstraintKind::gravity_turn_alignment:
-      case ConstraintKind::iip_keep_out: row_segment_[i] = first.segments.sample_segment.at(c.index); break;
-      case ConstraintKind::iip_latitude:
-      case ConstraintKind::iip_longitude:
-      case ConstraintKind::iip_zone: row_segment_[i] = first.segments.event_segment.at(c.index); break;
-      case ConstraintKind::propellant_remaining:
-      case ConstraintKind::phase_duration: row_segment_[i] = -1; break;
-      case ConstraintKind::defect: row_segment_[i] = c.index - 1; break;
-      default: break;
+    switch (c.reads) {
+      case RowReads::final_state: row_segment_[i] = last; break;
+      case RowReads::sample: row_segment_[i] = first.segments.sample_segment.at(c.at); break;
+      case RowReads::event: row_segment_[i] = first.segments.event_segment.at(c.at); break;
+      case RowReads::segment: row_segment_[i] = c.at; break;
+      case RowReads::masses_and_durations: row_segment_[i] = -1; break;
     }
     std::set<int> cols;
     for (int q = 0; q < num_slots_; ++q) {
       const int col = column_of_slot(q, row_segment_[i]);
       if (col >= 0) cols.insert(col);
     }
-    if (c.kind == ConstraintKind::defect) cols.insert(first_state_var_ + 6 * (c.index - 1) + c.component);
+    if (c.linear_variable >= 0) cols.insert(c.linear_variable);
     for (int col : cols) jac_rows_.push_back(i), jac_cols_.push_back(col);
   }
 }

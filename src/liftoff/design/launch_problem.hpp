@@ -8,45 +8,16 @@
 #include <string>
 #include <vector>
 
+#include "liftoff/design/constraints/family.hpp"
 #include "liftoff/design/nlp.hpp"
 #include "liftoff/design/segment_guess.hpp"
+#include "liftoff/design/variables.hpp"
 #include "liftoff/flight/flight_inputs.hpp"
 #include "liftoff/flight/records.hpp"
 #include "liftoff/flight/simulate.hpp"
 #include "liftoff/mission/mission.hpp"
 
 namespace liftoff::design {
-
-// state: a multiple-shooting segment start (index = segment, node = component 0-5: r_eci, v_eci).
-enum class VariableKind { structural_mass, payload_mass, duration, pitch, yaw, state };
-
-struct Variable {
-  VariableKind kind;
-  int index = 0;  // element (masses) or phase (durations, angles)
-  int node = 0;   // steering node
-  double scale = 1.0;  // physical = scale * x
-  double lower = 0.0, upper = 0.0;  // in x
-  std::string name;
-};
-
-enum class ConstraintKind {
-  altitude, flight_path_angle, inertial_speed, circular_speed, inclination, semi_major_axis, eccentricity,
-  raan, argument_of_perigee, perigee_altitude, apogee_altitude,
-  dynamic_pressure, q_alpha, axial_acceleration, iip_latitude, iip_longitude, iip_zone, iip_keep_out, gravity_turn_alignment, propellant_remaining,
-  phase_duration,
-  defect  // multiple shooting: end of segment index-1 minus start of segment index, component
-};
-
-struct Constraint {
-  ConstraintKind kind;
-  int index = 0;       // sample, event, element, phase or segment
-  double scale = 1.0;  // scaled = physical / scale
-  double lower = 0.0, upper = 0.0;  // physical units
-  std::string name;
-  std::string group;   // constraints reported together (max over samples)
-  int component = 0;   // defect: 0-2 position, 3-5 velocity; iip_zone / iip_keep_out: the zone
-  double centre_rad = 0.0;  // iip_longitude: longitudes are compared near this centre (antimeridian)
-};
 
 class LaunchProblem : public NlpProblem {
  public:

@@ -9,40 +9,14 @@
 
 #include "liftoff/flight/simulate.hpp"
 #include "liftoff/outputs/orbital_elements.hpp"
-#include "liftoff/safety/range_constraints.hpp"
 
 namespace liftoff::design {
 namespace {
 
 constexpr double kDeg = constants::deg;
 
-// Acceptance tolerance of a constraint row, in its physical unit.
-double tolerance_of(const Constraint& c, const OrbitTarget& o) {
-  switch (c.kind) {
-    case ConstraintKind::altitude:
-    case ConstraintKind::semi_major_axis:
-    case ConstraintKind::perigee_altitude:
-    case ConstraintKind::apogee_altitude: return o.altitude_tolerance_m;
-    case ConstraintKind::gravity_turn_alignment:
-    case ConstraintKind::flight_path_angle:
-    case ConstraintKind::inclination:
-    case ConstraintKind::raan:
-    case ConstraintKind::argument_of_perigee: return o.angle_tolerance_rad;
-    case ConstraintKind::inertial_speed:
-    case ConstraintKind::circular_speed: return o.speed_tolerance_m_s;
-    case ConstraintKind::eccentricity: return 1e-4;
-    case ConstraintKind::iip_latitude:
-    case ConstraintKind::iip_longitude:
-    case ConstraintKind::iip_zone:
-    case ConstraintKind::iip_keep_out: return 0.01 * kDeg;  // about 1 km on the ground
-    default: {  // path limits and durations: 0.1 % of the finite bound
-      double b = 0.0;
-      if (std::isfinite(c.upper)) b = std::max(b, std::abs(c.upper));
-      if (std::isfinite(c.lower)) b = std::max(b, std::abs(c.lower));
-      return 1e-3 * b;
-    }
-  }
-}
+// Acceptance tolerance of a constraint row, in its physical unit (its family's rule).
+double tolerance_of(const Constraint& c, const OrbitTarget& o) { return c.family->tolerance(c, o); }
 
 bool within(double v, double lo, double hi, double tol) { return v >= lo - tol && v <= hi + tol; }
 
@@ -100,37 +74,19 @@ OptimizationOutcome optimize(LaunchProblem& problem, const std::string& solver, 
   // Re-flown values: orbit and impact rows from its events and final state; path maxima from
   // its dense samples.
   if (out.reflown.ok()) {
-    // The evaluator indexes path rows by fixed-step sample; on the dense re-flight those rows
-    // are replaced by the maxima over all its samples.
+    // The evaluator indexes path rows by fixed-step sample; on the dense re-flight each family
+    // says what stands for them (path limits: the maxima over all its samples).
     flight::FlightResult<double> dense = out.reflown;
-    double qmax = 0, qamax = 0, axmax = 0;
-    for (const auto& s : dense.samples) {
-      qmax = std::max(qmax, s.dynamic_pressure_Pa);
-      qamax = std::max(qamax, s.dynamic_pressure_Pa * s.alpha_rad);
-      axmax = std::max(axmax, s.axial_acceleration_m_s2);
-    }
     dense.samples.resize(std::max(dense.samples.size(), problem.required_samples()));
     const std::vector<double> all = problem.constraint_values(dense, out.inputs);
     std::size_t row = 0;
     std::map<std::string, bool> group_done;
     for (std::size_t i = 0; i < cons.size(); ++i) {
       const Constraint& c = cons[i];
-      double v = all[i];
-      if (c.kind == ConstraintKind::dynamic_pressure) v = qmax;
-      if (c.kind == ConstraintKind::q_alpha) v = qamax;
-      if (c.kind == ConstraintKind::axial_acceleration) v = axmax;
-      // The alignment row is algebraic in the state at the phase end: the fixed-step value stands
-      // (the re-flight's attitude step is in engineering_checks).
-      if (c.kind == ConstraintKind::gravity_turn_alignment) v = values[i];
-      if (c.kind == ConstraintKind::iip_keep_out) {  // the smallest margin over the dense samples
-        const auto& k = m.safety.keep_out[c.component];
-        v = std::numeric_limits<double>::infinity();
-        for (const auto& s : out.reflown.samples)
-          if (safety::applies_to(k, s.phase)) v = std::min(v, safety::corridor_margin_rad(s.r_eci, s.v_eci, s.time_s, k, m.earth));
-      }
       const bool grouped = !(c.group.empty() || c.group == "orbit");
       if (grouped && group_done[c.group]) continue;
       if (grouped) group_done[c.group] = true;
+      const double v = c.family->reflown_value(c, ReflownContext{m, out.reflown, all[i], values[i]});
       auto& r = out.constraints[row++];
       r.reflown_value = v;
       // Path maxima between the optimizer's nodes may exceed the bound slightly: 0.5 % is allowed.

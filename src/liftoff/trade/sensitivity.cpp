@@ -96,7 +96,7 @@ std::vector<Sensitivity> sensitivities(const LaunchProblem& problem, const desig
   for (std::size_t i = 0; i < cons.size(); ++i) {
     const Constraint& c = cons[i];
     // Continuity defects are the transcription's, not bounds the user set: no price.
-    if (c.kind == design::ConstraintKind::defect) continue;
+    if (!c.family->priced()) continue;
     const bool grouped = !(c.group.empty() || c.group == "orbit");
     const std::string name = grouped ? c.group : c.name;
     const bool equality = c.lower == c.upper;

@@ -1,0 +1,19 @@
+#pragma once
+// The decision variables of the launch NLP (paper eq. 22), each scaled to order one.
+#include <string>
+
+namespace liftoff::design {
+
+// state: a multiple-shooting segment start (index = segment, node = component 0-5: r_eci, v_eci).
+enum class VariableKind { structural_mass, payload_mass, duration, pitch, yaw, state };
+
+struct Variable {
+  VariableKind kind;
+  int index = 0;  // element (masses) or phase (durations, angles)
+  int node = 0;   // steering node
+  double scale = 1.0;  // physical = scale * x
+  double lower = 0.0, upper = 0.0;  // in x
+  std::string name;
+};
+
+}  // namespace liftoff::design
