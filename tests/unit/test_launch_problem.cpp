@@ -2,7 +2,9 @@
 // in both transcriptions, and the declared sparsity pattern against the Jacobian itself.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include "liftoff/design/launch_problem.hpp"
 #include "liftoff/io/mission_file.hpp"
@@ -13,8 +15,7 @@ using namespace liftoff;
 namespace {
 std::string case_path(const char* name) { return std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + name; }
 
-void check_jacobian(const char* file, design::Transcription t) {
-  Mission m = io::load_mission(case_path(file));
+void check_jacobian_of(Mission m, const std::string& file, design::Transcription t) {
   m.problem.transcription = t;
   design::LaunchProblem p(m);
   const char* tn = t == design::Transcription::multiple_shooting ? "multiple shooting" : "single shooting";
@@ -30,7 +31,7 @@ void check_jacobian(const char* file, design::Transcription t) {
   const int n = p.num_variables();
   int q_rows = 0;
   for (const auto& c : p.constraint_list()) q_rows += c.group == "max dynamic pressure [Pa]";
-  if (std::string(file) == "kslv2-case2.yaml") {
+  if (file == "kslv2-case2.yaml") {
     EXPECT_GT(q_rows, 50) << tn;  // the q rows are in the check
   }
   for (int j = 0; j < n; ++j) {
@@ -38,7 +39,7 @@ void check_jacobian(const char* file, design::Transcription t) {
     // drag table inside a segment (the difference quotient then errs by 2e-4).
     const bool state = p.variables()[j].kind == design::VariableKind::state;
     const double h = (state ? 1e-7 : 1e-6) * std::max(1.0, std::abs(x0(j)));
-    const Eigen::VectorXd fd = test::expect_column_matches_central_difference(p, x0, grad, jac, j, h, std::string(file) + " " + tn);
+    const Eigen::VectorXd fd = test::expect_column_matches_central_difference(p, x0, grad, jac, j, h, file + " " + tn);
     for (int i = 0; i < p.num_constraints(); ++i) {
       if (jac(i, j) != 0.0 || std::abs(fd(i)) > 1e-7) {
         EXPECT_TRUE(pattern.count({i, j})) << file << " " << tn << " entry outside the declared pattern: row "
@@ -47,6 +48,8 @@ void check_jacobian(const char* file, design::Transcription t) {
     }
   }
 }
+
+void check_jacobian(const char* file, design::Transcription t) { check_jacobian_of(io::load_mission(case_path(file)), file, t); }
 }  // namespace
 
 TEST(LaunchProblem, JacobianMatchesCentralDifferencesSingleShooting) {
@@ -57,6 +60,31 @@ TEST(LaunchProblem, JacobianMatchesCentralDifferencesSingleShooting) {
 TEST(LaunchProblem, JacobianMatchesCentralDifferencesMultipleShooting) {
   for (const char* file : {"kslv2-case1.yaml", "kslv2-case2.yaml", "kslv2-case3.yaml"})
     check_jacobian(file, design::Transcription::multiple_shooting);
+}
+
+// The families added as one file each (issue 11) and a free phase start (issue 9): Case I with the
+// attitude-rate rows, the fairing heat-flux row on a free jettison time and a free start of the
+// fairing phase, in both transcriptions.
+TEST(LaunchProblem, JacobianMatchesCentralDifferencesWithTheNewFamilies) {
+  std::ifstream f(case_path("kslv2-case1-continuous.yaml"));
+  std::stringstream s;
+  s << f.rdbuf();
+  std::string text = s.str();
+  const std::string from = "    duration_s: 60\n    steering: {nodes: 2}\n    events: [jettison fairing]";
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, from.size(), "    free_duration_s: 60\n    steering: {nodes: 2, start: free}\n    events: [jettison fairing]");
+  text += "  max_attitude_rate_deg_s: 0.5\n  max_fairing_heat_flux_W_m2: 1135\n";
+  const Mission m = io::parse_mission(text, "case1-families.yaml");
+  int rate_rows = 0, flux_rows = 0;
+  for (const auto& c : design::LaunchProblem(m).constraint_list()) {
+    rate_rows += c.group == "max attitude rate [rad/s]";
+    flux_rows += c.name == "heat flux at fairing jettison [W/m^2]";
+  }
+  EXPECT_GT(rate_rows, 50);
+  EXPECT_EQ(flux_rows, 1);
+  check_jacobian_of(m, "case1-families.yaml", design::Transcription::single_shooting);
+  check_jacobian_of(m, "case1-families.yaml", design::Transcription::multiple_shooting);
 }
 
 TEST(LaunchProblem, MultipleShootingIsSparseAndHasNoVariableCap) {

@@ -80,10 +80,10 @@ void fill_nodes(Mission& m, const Plan& pl, const Timeline& tl, const std::vecto
                 const std::function<double(double)>& pitch_at) {
   for (int p : phases) {
     auto& st = m.phases[p].steering;
-    const int n = int(st.pitch_rad.size());
+    const int n = int(st.pitch_rad.size()), intervals = st.intervals(), first = st.start_free ? 0 : 1;
     for (int j = 0; j < n; ++j) {
       if (!pl.open[p][j]) continue;
-      st.pitch_rad[j] = pitch_at(tl.start[p] + double(j + 1) / n * (tl.end[p] - tl.start[p]));
+      st.pitch_rad[j] = pitch_at(tl.start[p] + double(j + first) / intervals * (tl.end[p] - tl.start[p]));
       st.yaw_rad[j] = yaw;
     }
   }

@@ -253,7 +253,7 @@ void LaunchProblem::build_segments(const flight::FlightInputs<double>& nominal) 
                                               "(use optimize.transcription: single_shooting)", m.source_file, ph.name));
     const int steps = ph.steps;
     int n = ph.steering.kind == flight::SteeringKind::pitch_yaw
-                ? int(ph.steering.pitch_rad.size())
+                ? ph.steering.intervals()
                 : std::max(1, int(std::ceil(durations[p] / m.problem.segment_max_s - 1e-9)));
     n = std::min(n, steps);
     for (int i = 0; i < n; ++i) {

@@ -83,6 +83,8 @@ struct ProblemSpec {
   std::optional<double> max_dynamic_pressure_Pa;     // eq. 26
   std::optional<double> max_q_alpha_Pa_rad;          // structural load
   std::optional<double> max_axial_acceleration_m_s2;
+  std::optional<double> max_attitude_rate_rad_s;     // issue 11: between consecutive powered samples
+  std::optional<double> max_fairing_heat_flux_W_m2;  // issue 11: 0.5 rho v^3 at fairing jettison
   std::vector<ImpactConstraint> impacts;
   bool launch_southward = false;               // initial-guess azimuth: the southbound solution
   std::string solver = "ipopt";

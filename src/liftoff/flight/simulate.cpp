@@ -164,7 +164,7 @@ std::vector<int> resolve_step_counts(const Mission& m, const FlightInputs<double
     int n = ph.steps > 0 ? ph.steps : static_cast<int>(std::ceil(std::max(duration, 1e-3) / max_step));
     // Steps align with steering nodes, so no RK4 step straddles a kink of the profile.
     if (ph.steering.kind == SteeringKind::pitch_yaw) {
-      const int nodes = static_cast<int>(ph.steering.pitch_rad.size());
+      const int nodes = ph.steering.intervals();
       n = ((n + nodes - 1) / nodes) * nodes;
     }
     counts.push_back(std::max(n, 1));
@@ -377,14 +377,17 @@ void simulate_into(FlightResult<T>& res, const Mission& m, const FlightInputs<T>
     if (ph.steering.kind == SteeringKind::pitch_yaw) {
       const auto& pitch = in.pitch_rad[p];
       const auto& yaw = in.yaw_rad[p];
-      // Start node = the attitude the previous phase ended with (continuity).
-      c.steering.pitch_rad.push_back(last_attitude.pitch_rad);
-      T yaw0 = last_yaw_defined ? last_attitude.yaw_rad : yaw.front();
-      if (last_yaw_defined) {  // unwrap towards this phase's first node
-        while (value_of(yaw0) - value_of(yaw.front()) > kPi) yaw0 -= 2 * kPi;
-        while (value_of(yaw0) - value_of(yaw.front()) < -kPi) yaw0 += 2 * kPi;
+      // Start node = the attitude the previous phase ended with (continuity), unless the
+      // phase's start is free (its own first node).
+      if (!ph.steering.start_free) {
+        c.steering.pitch_rad.push_back(last_attitude.pitch_rad);
+        T yaw0 = last_yaw_defined ? last_attitude.yaw_rad : yaw.front();
+        if (last_yaw_defined) {  // unwrap towards this phase's first node
+          while (value_of(yaw0) - value_of(yaw.front()) > kPi) yaw0 -= 2 * kPi;
+          while (value_of(yaw0) - value_of(yaw.front()) < -kPi) yaw0 += 2 * kPi;
+        }
+        c.steering.yaw_rad.push_back(yaw0);
       }
-      c.steering.yaw_rad.push_back(yaw0);
       c.steering.pitch_rad.insert(c.steering.pitch_rad.end(), pitch.begin(), pitch.end());
       c.steering.yaw_rad.insert(c.steering.yaw_rad.end(), yaw.begin(), yaw.end());
     } else if (ph.steering.kind == SteeringKind::hold) {
@@ -402,7 +405,8 @@ void simulate_into(FlightResult<T>& res, const Mission& m, const FlightInputs<T>
     };
     if (plan) {
       // Segment by segment; each uses at most two steering nodes (the plan cuts at nodes).
-      const int nodes = ph.steering.kind == SteeringKind::pitch_yaw ? int(in.pitch_rad[p].size()) : 0;
+      const int nodes = ph.steering.kind == SteeringKind::pitch_yaw ? ph.steering.intervals() : 0;
+      const int own = ph.steering.start_free ? 0 : 1;  // profile node -> the phase's node index
       for (std::size_t k = seg_begin; k < seg_end; ++k) {
         if (k > seg_begin) begin_segment(int(k));
         const int first = plan->segments[k].first_step;
@@ -413,9 +417,9 @@ void simulate_into(FlightResult<T>& res, const Mission& m, const FlightInputs<T>
           for (int a = 0; a < 2; ++a) {
             const int node = j + a;  // profile node (0: the phase start)
             AngleRef pr_ref, yr_ref;
-            if (node > 0) {
-              pr_ref = {int(p), node - 1, false};
-              yr_ref = {int(p), node - 1, true};
+            if (node - own >= 0) {
+              pr_ref = {int(p), node - own, false};
+              yr_ref = {int(p), node - own, true};
             } else {
               pr_ref = last_pitch_ref;
               yr_ref = last_yaw_defined ? last_yaw_ref : AngleRef{int(p), 0, true};

@@ -281,8 +281,21 @@ flight::Steering parse_steering(const YamlReader& rd, const YAML::Node& s, const
     else rd.fail(s, path, fmt::format("unknown steering '{}' (vertical, gravity_turn, hold, or a map with pitch_deg/yaw_deg or nodes)", k));
     return st;
   }
-  rd.check_keys(s, path, {"pitch_deg", "yaw_deg", "nodes"});
+  rd.check_keys(s, path, {"pitch_deg", "yaw_deg", "nodes", "start"});
   st.kind = flight::SteeringKind::pitch_yaw;
+  if (rd.has(s, "start")) {  // issue 9: the attitude may jump at the phase start
+    const std::string start = rd.string(s, path, "start");
+    if (start != "free" && start != "continuous")
+      rd.fail(s["start"], path + ".start", fmt::format("unknown start '{}' (continuous, free)", start));
+    st.start_free = start == "free";
+  }
+  // A free start is a node of its own, first in the lists: its guess is left to the optimizer's
+  // rule (nodes: n) or copied from the first given node.
+  auto add_start_node = [&] {
+    if (!st.start_free) return;
+    st.pitch_rad.insert(st.pitch_rad.begin(), st.pitch_rad.front());
+    st.yaw_rad.insert(st.yaw_rad.begin(), st.yaw_rad.front());
+  };
   if (rd.has(s, "nodes")) {
     if (rd.has(s, "pitch_deg") || rd.has(s, "yaw_deg"))
       rd.fail(s, path, "give either nodes (an initial guess is built) or pitch_deg and yaw_deg");
@@ -290,6 +303,7 @@ flight::Steering parse_steering(const YamlReader& rd, const YAML::Node& s, const
     if (n < 1 || n > 20) rd.fail(s["nodes"], path + ".nodes", "must lie in 1..20");
     st.pitch_rad.assign(n, std::nan(""));  // filled by design::fill_initial_steering
     st.yaw_rad.assign(n, std::nan(""));
+    add_start_node();
     return st;
   }
   const auto pitch = rd.numbers(s, path, "pitch_deg");
@@ -304,6 +318,7 @@ flight::Steering parse_steering(const YamlReader& rd, const YAML::Node& s, const
     st.pitch_rad.push_back(pitch[i] * kDeg);
     st.yaw_rad.push_back(yaw[i] * kDeg);
   }
+  add_start_node();
   return st;
 }
 
@@ -501,7 +516,8 @@ void parse_optimize(const YamlReader& rd, const YAML::Node& n, Mission& m) {
   rd.check_keys(n, path, {"objective", "size", "structural_mass_factor", "solver", "max_iterations",
                           "tolerance", "target_orbit", "max_dynamic_pressure_kPa", "max_q_alpha_kPa_deg",
                           "max_axial_acceleration_g", "impact_points", "launch_direction",
-                          "transcription", "segment_max_s", "pitch_bounds_deg", "yaw_range_deg", "duration_factor", "payload_factor", "ipopt", "keep_out", "gravity_turn_start"});
+                          "transcription", "segment_max_s", "pitch_bounds_deg", "yaw_range_deg", "duration_factor", "payload_factor", "ipopt", "keep_out", "gravity_turn_start",
+                          "max_attitude_rate_deg_s", "max_fairing_heat_flux_W_m2"});
   design::ProblemSpec& p = m.problem;
   p.present = true;
   if (rd.has(n, "objective")) {
@@ -555,6 +571,11 @@ void parse_optimize(const YamlReader& rd, const YAML::Node& n, Mission& m) {
   if (rd.has(n, "max_dynamic_pressure_kPa")) p.max_dynamic_pressure_Pa = rd.positive(n, path, "max_dynamic_pressure_kPa") * 1e3;
   if (rd.has(n, "max_q_alpha_kPa_deg")) p.max_q_alpha_Pa_rad = rd.positive(n, path, "max_q_alpha_kPa_deg") * 1e3 * kDeg;
   if (rd.has(n, "max_axial_acceleration_g")) p.max_axial_acceleration_m_s2 = rd.positive(n, path, "max_axial_acceleration_g") * constants::g0_m_s2;
+  if (rd.has(n, "max_attitude_rate_deg_s")) p.max_attitude_rate_rad_s = rd.positive(n, path, "max_attitude_rate_deg_s") * kDeg;
+  if (rd.has(n, "max_fairing_heat_flux_W_m2")) {
+    if (!m.vehicle.fairing) rd.fail(n["max_fairing_heat_flux_W_m2"], path + ".max_fairing_heat_flux_W_m2", "the vehicle has no fairing");
+    p.max_fairing_heat_flux_W_m2 = rd.positive(n, path, "max_fairing_heat_flux_W_m2");
+  }
   if (rd.has(n, "impact_points")) {
     rd.require_sequence(n["impact_points"], path + ".impact_points", limits::max_impact_points);
     for (std::size_t i = 0; i < n["impact_points"].size(); ++i)

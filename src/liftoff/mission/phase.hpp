@@ -20,11 +20,16 @@ enum class SteeringKind {
 
 // Steering of one phase. For pitch_yaw the nodes lie at equal fractions j/n (j = 1..n)
 // of the phase; the value at the start of the phase is the attitude at the end of the
-// previous phase, so that the commanded attitude is continuous across phases.
+// previous phase, so that the commanded attitude is continuous across phases. With
+// start_free (`start: free`) the start is a node of its own (the first of n + 1 values, at
+// fraction 0) and the attitude may jump there (at t = 0 or at a phase boundary).
 struct Steering {
   SteeringKind kind = SteeringKind::vertical;
   std::vector<double> pitch_rad;  // above the local horizontal, one per node
   std::vector<double> yaw_rad;    // azimuth of the thrust from local north, one per node
+  bool start_free = false;
+  // Node intervals of the phase (pitch_yaw): the nodes after the start.
+  int intervals() const { return static_cast<int>(pitch_rad.size()) - (start_free ? 1 : 0); }
 };
 
 enum class EventKind { separate, jettison_fairing };

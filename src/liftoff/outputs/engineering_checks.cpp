@@ -118,8 +118,11 @@ std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<doub
   }
   out.push_back(make("largest attitude step at a phase boundary", step / kDeg, "deg", step_t, std::nullopt,
                      kMaxAttitudeStep_deg, "a thrust-direction jump above 1 deg is not flyable"));
-  out.push_back(make("largest attitude rate", rate / kDeg, "deg/s", rate_t, std::nullopt, kMaxAttitudeRate_deg_s,
-                     "our screening value (flown ascents pitch at about 1 deg/s)"));
+  {
+    const auto [hi, basis] = limit_of(spec.max_attitude_rate_rad_s, 1.0 / kDeg, kMaxAttitudeRate_deg_s,
+                                      "our screening value (flown ascents pitch at about 1 deg/s)");
+    out.push_back(make("largest attitude rate", rate / kDeg, "deg/s", rate_t, std::nullopt, hi, basis));
+  }
 
   // Free-molecular heat flux 0.5 rho v^3 at fairing jettison (v relative to the air).
   for (const auto& ev : f.events) {
@@ -129,9 +132,10 @@ std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<doub
     const auto atm = atmosphere::make_atmosphere(m.atmosphere_settings);
     const double rho = atmosphere::evaluate(atm, geo.altitude_m).density_kg_m3;
     const double v_rel = earth::relative_velocity_eci(s.r_eci, s.v_eci, m.earth).norm();
+    const auto [hi, basis] = limit_of(spec.max_fairing_heat_flux_W_m2, 1.0, kMaxFairingHeatFlux_W_m2,
+                                      "Falcon User's Guide section 4.3.9: nominal jettison at 1135 W/m^2");
     out.push_back(make("heat flux at fairing jettison", 0.5 * rho * v_rel * v_rel * v_rel, "W/m^2", s.time_s,
-                       std::nullopt, kMaxFairingHeatFlux_W_m2,
-                       "Falcon User's Guide section 4.3.9: nominal jettison at 1135 W/m^2"));
+                       std::nullopt, hi, basis));
   }
   return out;
 }

@@ -25,7 +25,7 @@ struct DisplayUnit {
 constexpr DisplayUnit kUnits[] = {
     {"[m]", "km", 1e-3}, {"[rad]", "deg", 1.0 / constants::deg}, {"[Pa]", "kPa", 1e-3},
     {"[Pa rad]", "Pa deg", 1.0 / constants::deg}, {"[m/s]", "m/s", 1.0}, {"[m/s^2]", "m/s^2", 1.0},
-    {"[kg]", "kg", 1.0}, {"[s]", "s", 1.0}};
+    {"[kg]", "kg", 1.0}, {"[s]", "s", 1.0}, {"[rad/s]", "deg/s", 1.0 / constants::deg}, {"[W/m^2]", "W/m^2", 1.0}};
 
 DisplayUnit unit_of(const std::string& name) {
   for (const auto& u : kUnits)

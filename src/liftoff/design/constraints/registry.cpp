@@ -11,11 +11,14 @@ const ConstraintFamily& drop_zones();
 const ConstraintFamily& keep_out_zones();
 const ConstraintFamily& durations_and_propellant();
 const ConstraintFamily& continuity_defects();
+const ConstraintFamily& attitude_rate();
+const ConstraintFamily& fairing_heat_flux();
 
 const std::vector<const ConstraintFamily*>& constraint_families() {
   static const std::vector<const ConstraintFamily*> all = {
       &orbit_targets(),  &path_limits(),   &impact_boxes(), &gravity_turn_alignment(), &drop_zones(),
       &keep_out_zones(), &durations_and_propellant(), &continuity_defects(),
+      &attitude_rate(),  &fairing_heat_flux(),
   };
   return all;
 }
