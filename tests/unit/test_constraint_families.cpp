@@ -31,7 +31,7 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text;
 }
 
-design::OptimizationOutcome solve(const Mission& m) {
+design::OptimizationOutcome solve(const design::PosedMission& m) {
   design::LaunchProblem p(m);
   design::SolverOptions so;
   so.verbose = false;
@@ -68,14 +68,14 @@ TEST(ConstraintFamilies, AttitudeRateLimitIsActiveOnCaseOneContinuous) {
   constexpr double kLimitDegS = 1.0;
   ASSERT_GT(unconstrained / constants::deg, 1.2 * kLimitDegS);  // the optimum exceeds the limit
 
-  const Mission m = io::parse_mission(text + "  max_attitude_rate_deg_s: 1.0\n", "case1-rate.yaml");
+  const io::MissionFile m = io::parse_mission(text + "  max_attitude_rate_deg_s: 1.0\n", "case1-rate.yaml");
   EXPECT_NEAR(*m.problem.max_attitude_rate_rad_s, constants::deg, 1e-15);
   const auto o = solve(m);
   ASSERT_TRUE(design::accepted(o.status)) << o.status;
   const double rate = max_attitude_rate(o.flight) / constants::deg;
   EXPECT_NEAR(rate, kLimitDegS, 0.01);  // active (pairs of samples across a segment joint have no row)
   EXPECT_GT(o.flight.liftoff_mass_kg, free.flight.liftoff_mass_kg);  // it costs mass
-  const auto checks = outputs::engineering_checks(o.reflown, m);
+  const auto checks = outputs::engineering_checks(o.reflown, m, m.problem.declared_limits());
   const auto& c = check_named(checks, "largest attitude rate");
   EXPECT_EQ(c.basis, "the mission's limit");
   EXPECT_NEAR(*c.upper, kLimitDegS, 1e-12);
@@ -89,7 +89,7 @@ TEST(ConstraintFamilies, FairingJettisonByHeatFluxIsActiveOnAFreeJettisonTime) {
   const std::string text = replaced(case_text("kslv2-case1.yaml"),
                                     "    duration_s: 60\n    steering: {nodes: 2}\n    events: [jettison fairing]",
                                     "    free_duration_s: 60\n    steering: {nodes: 2}\n    events: [jettison fairing]");
-  const Mission m = io::parse_mission(text + "  max_fairing_heat_flux_W_m2: 1135\n", "case1-fairing.yaml");
+  const io::MissionFile m = io::parse_mission(text + "  max_fairing_heat_flux_W_m2: 1135\n", "case1-fairing.yaml");
   const auto o = solve(m);
   ASSERT_TRUE(design::accepted(o.status)) << o.status;
   // The heat flux at jettison, recomputed here from the event state (0.5 rho v_rel^3).
@@ -99,7 +99,7 @@ TEST(ConstraintFamilies, FairingJettisonByHeatFluxIsActiveOnAFreeJettisonTime) {
   const double rho = atmosphere::evaluate(atmosphere::make_atmosphere(m.atmosphere_settings), geo.altitude_m).density_kg_m3;
   const double v = earth::relative_velocity_eci(s.r_eci, s.v_eci, m.earth).norm();
   EXPECT_NEAR(0.5 * rho * v * v * v, 1135.0, 1.2);  // active (0.1 %)
-  const auto& c = check_named(outputs::engineering_checks(o.flight, m), "heat flux at fairing jettison");
+  const auto& c = check_named(outputs::engineering_checks(o.flight, m, m.problem.declared_limits()), "heat flux at fairing jettison");
   EXPECT_EQ(c.basis, "the mission's limit");
   EXPECT_NEAR(c.value, 1135.0, 1.2);
   // Case I drops it 60 s into the stage-2 burn at 22 kW/m^2 (docs/models/engineering-checks.md):
@@ -110,8 +110,8 @@ TEST(ConstraintFamilies, FairingJettisonByHeatFluxIsActiveOnAFreeJettisonTime) {
 TEST(ConstraintFamilies, FreeStartAddsANodeAndLetsTheAttitudeJump) {
   const std::string text = case_text("kslv2-case1.yaml");
   const std::string from = "    steering: {nodes: 2}\n    events: [jettison fairing]";
-  const Mission cont = io::parse_mission(text, "case1.yaml");
-  const Mission m = io::parse_mission(replaced(text, from, "    steering: {nodes: 2, start: free}\n    events: [jettison fairing]"), "free.yaml");
+  const io::MissionFile cont = io::parse_mission(text, "case1.yaml");
+  const io::MissionFile m = io::parse_mission(replaced(text, from, "    steering: {nodes: 2, start: free}\n    events: [jettison fairing]"), "free.yaml");
   const int p = 3;  // stage-2 burn, fairing on
   EXPECT_TRUE(m.phases[p].steering.start_free);
   EXPECT_EQ(m.phases[p].steering.pitch_rad.size(), cont.phases[p].steering.pitch_rad.size() + 1);
@@ -127,7 +127,7 @@ TEST(ConstraintFamilies, FreeStartAddsANodeAndLetsTheAttitudeJump) {
   ASSERT_TRUE(f.ok());
   const auto first = std::find_if(f.samples.begin(), f.samples.end(), [&](const auto& s) { return s.phase == p; });
   EXPECT_NEAR(first->pitch_rad, in.pitch_rad[p][0], 1e-12);
-  EXPECT_NEAR(check_named(outputs::engineering_checks(f, m), "largest attitude step at a phase boundary").value, 5.0, 1e-6);
+  EXPECT_NEAR(check_named(outputs::engineering_checks(f, m, m.problem.declared_limits()), "largest attitude step at a phase boundary").value, 5.0, 1e-6);
   // The solve has more freedom than Case I: at most Case I's optimum (154,406 kg, test_cases).
   const auto o = solve(m);
   ASSERT_TRUE(design::accepted(o.status)) << o.status;

@@ -15,7 +15,7 @@ using namespace liftoff;
 namespace {
 std::string case_path(const char* name) { return std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + name; }
 
-void check_jacobian_of(Mission m, const std::string& file, design::Transcription t) {
+void check_jacobian_of(io::MissionFile m, const std::string& file, design::Transcription t) {
   m.problem.transcription = t;
   design::LaunchProblem p(m);
   const char* tn = t == design::Transcription::multiple_shooting ? "multiple shooting" : "single shooting";
@@ -75,7 +75,7 @@ TEST(LaunchProblem, JacobianMatchesCentralDifferencesWithTheNewFamilies) {
   ASSERT_NE(at, std::string::npos);
   text.replace(at, from.size(), "    free_duration_s: 60\n    steering: {nodes: 2, start: free}\n    events: [jettison fairing]");
   text += "  max_attitude_rate_deg_s: 0.5\n  max_fairing_heat_flux_W_m2: 1135\n";
-  const Mission m = io::parse_mission(text, "case1-families.yaml");
+  const io::MissionFile m = io::parse_mission(text, "case1-families.yaml");
   int rate_rows = 0, flux_rows = 0;
   for (const auto& c : design::LaunchProblem(m).constraint_list()) {
     rate_rows += c.group == "max attitude rate [rad/s]";
@@ -88,7 +88,7 @@ TEST(LaunchProblem, JacobianMatchesCentralDifferencesWithTheNewFamilies) {
 }
 
 TEST(LaunchProblem, MultipleShootingIsSparseAndHasNoVariableCap) {
-  Mission m = io::load_mission(case_path("kslv2-case1.yaml"));
+  io::MissionFile m = io::load_mission(case_path("kslv2-case1.yaml"));
   m.problem.transcription = design::Transcription::multiple_shooting;
   for (auto& ph : m.phases)
     if (ph.steering.kind == flight::SteeringKind::pitch_yaw) {
@@ -107,7 +107,7 @@ TEST(LaunchProblem, MultipleShootingIsSparseAndHasNoVariableCap) {
 }
 
 TEST(LaunchProblem, SingleShootingRefusesAGuessThatDoesNotFlyButMultipleShootingAcceptsIt) {
-  Mission m = io::load_mission(case_path("kslv2-case1.yaml"));
+  io::MissionFile m = io::load_mission(case_path("kslv2-case1.yaml"));
   m.phases[1].steering.pitch_rad = {30.0 * constants::deg};  // pitch-over to 30 deg: crashes
   m.problem.transcription = design::Transcription::single_shooting;
   EXPECT_THROW(design::LaunchProblem{m}, std::invalid_argument);
@@ -119,7 +119,7 @@ TEST(LaunchProblem, SingleShootingRefusesAGuessThatDoesNotFlyButMultipleShooting
 }
 
 TEST(LaunchProblem, NoThrustAtLiftOffIsAnInputError) {
-  Mission m = io::load_mission(case_path("kslv2-case1.yaml"));
+  io::MissionFile m = io::load_mission(case_path("kslv2-case1.yaml"));
   m.vehicle.payload_mass_kg = 400e3;  // T/W at lift-off about 0.5
   for (auto t : {design::Transcription::single_shooting, design::Transcription::multiple_shooting}) {
     m.problem.transcription = t;

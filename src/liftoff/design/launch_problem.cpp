@@ -21,8 +21,8 @@ T seeded(double value, int n, int i) {
 
 }  // namespace
 
-LaunchProblem::LaunchProblem(const Mission& m) : mission_(m) {
-  const ProblemSpec& spec = m.problem;
+LaunchProblem::LaunchProblem(const Mission& m, const ProblemSpec& problem) : mission_(m), problem_(problem) {
+  const ProblemSpec& spec = problem_;
   const auto nominal = flight::nominal_inputs(m);
   // Freeze the RK4 step counts at the initial guess: the flight stays a smooth function of
   // the variables and every evaluation has the same samples (constraint rows).
@@ -151,10 +151,10 @@ template <class T>
 void LaunchProblem::evaluate(const flight::FlightResult<T>& fr, const flight::FlightInputs<T>& in, T& objective,
                              std::vector<T>& g) const {
   const auto& m = mission_;
-  const EvalContext<T> ctx(m, fr, in, starts_);
+  const EvalContext<T> ctx(m, problem_, fr, in, starts_);
   g.assign(cons_.size(), T(0.0));
   for (std::size_t i = 0; i < cons_.size(); ++i) g[i] = cons_[i].family->value(cons_[i], ctx) / cons_[i].scale;
-  switch (m.problem.objective) {
+  switch (problem_.objective) {
     case Objective::min_liftoff_mass: objective = fr.liftoff_mass_kg / objective_scale_; break;
     case Objective::max_payload: objective = -in.payload_mass_kg / objective_scale_; break;
     case Objective::max_final_mass: objective = -fr.final.mass_kg / objective_scale_; break;
@@ -254,7 +254,7 @@ void LaunchProblem::build_segments(const flight::FlightInputs<double>& nominal) 
     const int steps = ph.steps;
     int n = ph.steering.kind == flight::SteeringKind::pitch_yaw
                 ? ph.steering.intervals()
-                : std::max(1, int(std::ceil(durations[p] / m.problem.segment_max_s - 1e-9)));
+                : std::max(1, int(std::ceil(durations[p] / problem_.segment_max_s - 1e-9)));
     n = std::min(n, steps);
     for (int i = 0; i < n; ++i) {
       const int first = ph.steering.kind == flight::SteeringKind::pitch_yaw ? i * steps / n
@@ -278,7 +278,7 @@ void LaunchProblem::build_segments(const flight::FlightInputs<double>& nominal) 
       const auto& r0 = guess.initial.r_eci;
       starts_[0] << r0, guess.initial.v_eci;
     }
-    fill_unreached_starts(m, start_times, t, reached - 1, starts_);
+    fill_unreached_starts(m, problem_.orbit, start_times, t, reached - 1, starts_);
   }
   // Variables: 6 per segment start after the first.
   first_state_var_ = int(vars_.size());

@@ -26,7 +26,7 @@ OptimizationOutcome optimize(LaunchProblem& problem, const std::string& solver, 
   OptimizationOutcome out;
   const auto t0 = std::chrono::steady_clock::now();
   SolverOptions so = options;
-  for (const auto& kv : problem.mission().problem.ipopt_options) so.ipopt_options.insert(kv);  // optimize.ipopt
+  for (const auto& kv : problem.spec().ipopt_options) so.ipopt_options.insert(kv);  // optimize.ipopt
   out.solve = solve(problem, solver, so);
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const Mission& m = problem.mission();
@@ -54,7 +54,7 @@ OptimizationOutcome optimize(LaunchProblem& problem, const std::string& solver, 
   std::map<std::string, std::size_t> group_row;
   for (std::size_t i = 0; i < cons.size(); ++i) {
     const Constraint& c = cons[i];
-    const double tol = tolerance_of(c, m.problem.orbit);
+    const double tol = tolerance_of(c, problem.spec().orbit);
     const bool ok = std::isfinite(values[i]) && within(values[i], c.lower, c.upper, tol);
     if (c.group.empty() || c.group == "orbit") {
       out.constraints.push_back({c.name, values[i], c.lower, c.upper, ok, NAN, false});
@@ -86,11 +86,11 @@ OptimizationOutcome optimize(LaunchProblem& problem, const std::string& solver, 
       const bool grouped = !(c.group.empty() || c.group == "orbit");
       if (grouped && group_done[c.group]) continue;
       if (grouped) group_done[c.group] = true;
-      const double v = c.family->reflown_value(c, ReflownContext{m, out.reflown, all[i], values[i]});
+      const double v = c.family->reflown_value(c, ReflownContext{m, problem.spec(), out.reflown, all[i], values[i]});
       auto& r = out.constraints[row++];
       r.reflown_value = v;
       // Path maxima between the optimizer's nodes may exceed the bound slightly: 0.5 % is allowed.
-      const double tol = grouped && std::isfinite(c.upper) ? 5e-3 * c.upper : tolerance_of(c, m.problem.orbit);
+      const double tol = grouped && std::isfinite(c.upper) ? 5e-3 * c.upper : tolerance_of(c, problem.spec().orbit);
       r.reflown_satisfied = within(v, c.lower, c.upper, tol);
     }
   }

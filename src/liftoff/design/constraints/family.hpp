@@ -68,10 +68,11 @@ struct DeclareContext {
 template <class T>
 class EvalContext {
  public:
-  EvalContext(const Mission& m, const flight::FlightResult<T>& f, const flight::FlightInputs<T>& in,
-              const std::vector<StartState>& starts)
-      : mission(m), flight(f), inputs(in), starts(starts), iips_(f.events.size()) {}
+  EvalContext(const Mission& m, const ProblemSpec& spec, const flight::FlightResult<T>& f,
+              const flight::FlightInputs<T>& in, const std::vector<StartState>& starts)
+      : mission(m), spec(spec), flight(f), inputs(in), starts(starts), iips_(f.events.size()) {}
   const Mission& mission;
+  const ProblemSpec& spec;
   const flight::FlightResult<T>& flight;
   const flight::FlightInputs<T>& inputs;
   const std::vector<StartState>& starts;
@@ -98,6 +99,7 @@ class EvalContext {
 // it (path rows beyond its samples read zero), `fixed_step_value` the row on the optimizer's flight.
 struct ReflownContext {
   const Mission& mission;
+  const ProblemSpec& spec;
   const flight::FlightResult<double>& reflown;
   double dense_value = 0.0;
   double fixed_step_value = 0.0;

@@ -82,7 +82,7 @@ class DropZones final : public FamilyOf<DropZones> {
   std::string_view name() const override { return "drop zones"; }
 
   void declare(const DeclareContext& ctx, std::vector<Constraint>& rows) const override {
-    const auto& zones = ctx.mission.safety.drop_zones;
+    const auto& zones = ctx.spec.safety.drop_zones;
     for (std::size_t z = 0; z < zones.size(); ++z) {
       Constraint c = ground_row(this, 0, RowReads::event, event_of(ctx, zones[z].object), 0.0, kInf,
                                 fmt::format("IIP inside the drop zone of {} [rad]", zones[z].object));
@@ -94,7 +94,7 @@ class DropZones final : public FamilyOf<DropZones> {
   template <class T>
   T value_of(const Constraint& c, const EvalContext<T>& ctx) const {
     const auto& p = ctx.iip(c.index);
-    return p ? safety::zone_margin_rad(*p, ctx.mission.safety.drop_zones[c.component].zone) : T(safety::kNoImpactZoneMargin_rad);
+    return p ? safety::zone_margin_rad(*p, ctx.spec.safety.drop_zones[c.component].zone) : T(safety::kNoImpactZoneMargin_rad);
   }
 
   double tolerance(const Constraint&, const OrbitTarget&) const override { return kGroundTolerance_rad; }
@@ -106,7 +106,7 @@ class KeepOutZones final : public FamilyOf<KeepOutZones> {
   std::string_view name() const override { return "keep-out zones"; }
 
   void declare(const DeclareContext& ctx, std::vector<Constraint>& rows) const override {
-    const auto& zones = ctx.mission.safety.keep_out;
+    const auto& zones = ctx.spec.safety.keep_out;
     for (std::size_t z = 0; z < zones.size(); ++z) {
       const std::string group = fmt::format("IIP outside keep-out '{}' [rad]", zones[z].zone.name);
       for (std::size_t i = 0; i < ctx.first.samples.size(); ++i)
@@ -123,14 +123,14 @@ class KeepOutZones final : public FamilyOf<KeepOutZones> {
   template <class T>
   T value_of(const Constraint& c, const EvalContext<T>& ctx) const {
     const auto& s = ctx.flight.samples.at(c.index);
-    return safety::corridor_margin_rad(s.r_eci, s.v_eci, s.time_s, ctx.mission.safety.keep_out[c.component], ctx.mission.earth);
+    return safety::corridor_margin_rad(s.r_eci, s.v_eci, s.time_s, ctx.spec.safety.keep_out[c.component], ctx.mission.earth);
   }
 
   double tolerance(const Constraint&, const OrbitTarget&) const override { return kGroundTolerance_rad; }
 
   // The smallest margin over the re-flight's dense samples.
   double reflown_value(const Constraint& c, const ReflownContext& ctx) const override {
-    const auto& k = ctx.mission.safety.keep_out[c.component];
+    const auto& k = ctx.spec.safety.keep_out[c.component];
     double v = std::numeric_limits<double>::infinity();
     for (const auto& s : ctx.reflown.samples)
       if (safety::applies_to(k, s.phase)) v = std::min(v, safety::corridor_margin_rad(s.r_eci, s.v_eci, s.time_s, k, ctx.mission.earth));
