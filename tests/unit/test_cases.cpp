@@ -128,7 +128,7 @@ TEST(Cases, Case1AxialAccelerationLimitIsActive) {
   std::ifstream f(case_path("kslv2-case1.yaml"));
   std::stringstream text;
   text << f.rdbuf() << "  max_axial_acceleration_g: 5\n";
-  const Mission m = io::parse_mission(text.str(), "case1-axial.yaml");
+  const io::MissionFile m = io::parse_mission(text.str(), "case1-axial.yaml");
   design::LaunchProblem p(m);
   design::SolverOptions so;
   so.verbose = false;
@@ -138,7 +138,7 @@ TEST(Cases, Case1AxialAccelerationLimitIsActive) {
   for (const auto& s : o.flight.samples) axial_max = std::max(axial_max, s.axial_acceleration_m_s2);
   EXPECT_NEAR(axial_max / constants::g0_m_s2, 5.0, 5e-3);  // active
   EXPECT_GT(o.flight.liftoff_mass_kg, 154406.0 * 1.01);    // it costs mass (158,077 kg measured)
-  for (const auto& c : outputs::engineering_checks(o.reflown, m))
+  for (const auto& c : outputs::engineering_checks(o.reflown, m, m.problem.declared_limits()))
     if (c.name == "max axial acceleration") {
       EXPECT_NEAR(c.value, 5.0, 5e-3);
       EXPECT_FALSE(c.flagged) << c.value;

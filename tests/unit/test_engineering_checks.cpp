@@ -76,7 +76,7 @@ TEST(EngineeringChecks, StepAndRateOfAHandBuiltTrajectory) {
 // a q-alpha limit of 100 kPa deg given in the file is 100 kPa deg on the check (it was shown as
 // 0.0305 kPa deg, converted by deg twice, and flagged every q-alpha).
 TEST(EngineeringChecks, MissionLimitsAreTheRangesInDisplayUnits) {
-  Mission m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-reference.yaml");
+  io::MissionFile m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-reference.yaml");
   m.problem.max_dynamic_pressure_Pa = 25e3;                    // 25 kPa
   m.problem.max_q_alpha_Pa_rad = 100e3 * kDeg;                 // 100 kPa deg
   m.problem.max_axial_acceleration_m_s2 = 6.0 * constants::g0_m_s2;  // 6 g
@@ -96,7 +96,7 @@ TEST(EngineeringChecks, MissionLimitsAreTheRangesInDisplayUnits) {
     s.axial_acceleration_m_s2 = 15.0 + k;
     f.samples.push_back(s);
   }
-  const auto checks = outputs::engineering_checks(f, m);
+  const auto checks = outputs::engineering_checks(f, m, m.problem.declared_limits());
   const auto& qa = find(checks, "max q-alpha");
   EXPECT_NEAR(qa.value, 120.0, 1e-9);
   ASSERT_TRUE(qa.upper.has_value());
@@ -109,7 +109,7 @@ TEST(EngineeringChecks, MissionLimitsAreTheRangesInDisplayUnits) {
   EXPECT_NEAR(*ax.upper, 6.0, 1e-12);
   EXPECT_FALSE(ax.flagged);  // 17 / g0 = 1.73 g < 6 g
   m.problem.max_q_alpha_Pa_rad = 150e3 * kDeg;  // 150 kPa deg: 120 is within it
-  EXPECT_FALSE(find(outputs::engineering_checks(f, m), "max q-alpha").flagged);
+  EXPECT_FALSE(find(outputs::engineering_checks(f, m, m.problem.declared_limits()), "max q-alpha").flagged);
 }
 
 // The reference flight of Table 2: lift-off T/W from eq. 17 by hand (US76 layer-0 pressure formula),
