@@ -79,8 +79,9 @@ TEST(ConstraintFamilies, AttitudeRateLimitIsActiveOnCaseOneContinuous) {
   const auto& c = check_named(checks, "largest attitude rate");
   EXPECT_EQ(c.basis, "the mission's limit");
   EXPECT_NEAR(*c.upper, kLimitDegS, 1e-12);
-  for (const auto& r : o.constraints)
+  for (const auto& r : o.constraints) {
     if (r.name == "max attitude rate [rad/s]") EXPECT_TRUE(r.satisfied && r.reflown_satisfied) << r.value << " " << r.reflown_value;
+  }
 }
 
 TEST(ConstraintFamilies, FairingJettisonByHeatFluxIsActiveOnAFreeJettisonTime) {
