@@ -80,7 +80,9 @@ TEST(ConstraintFamilies, AttitudeRateLimitIsActiveOnCaseOneContinuous) {
   EXPECT_EQ(c.basis, "the mission's limit");
   EXPECT_NEAR(*c.upper, kLimitDegS, 1e-12);
   for (const auto& r : o.constraints) {
-    if (r.name == "max attitude rate [rad/s]") EXPECT_TRUE(r.satisfied && r.reflown_satisfied) << r.value << " " << r.reflown_value;
+    if (r.name == "max attitude rate [rad/s]") {
+      EXPECT_TRUE(r.satisfied && r.reflown_satisfied) << r.value << " " << r.reflown_value;
+    }
   }
 }
 
