@@ -77,7 +77,8 @@ TEST(LaunchProblem, JacobianMatchesCentralDifferencesWithTheNewFamilies) {
   text += "  max_attitude_rate_deg_s: 0.5\n  max_fairing_heat_flux_W_m2: 1135\n";
   const io::MissionFile m = io::parse_mission(text, "case1-families.yaml");
   int rate_rows = 0, flux_rows = 0;
-  for (const auto& c : design::LaunchProblem(m).constraint_list()) {
+  const design::LaunchProblem rows(m);
+  for (const auto& c : rows.constraint_list()) {
     rate_rows += c.group == "max attitude rate [rad/s]";
     flux_rows += c.name == "heat flux at fairing jettison [W/m^2]";
   }
