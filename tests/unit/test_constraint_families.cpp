@@ -102,7 +102,8 @@ TEST(ConstraintFamilies, FairingJettisonByHeatFluxIsActiveOnAFreeJettisonTime) {
   const double rho = atmosphere::evaluate(atmosphere::make_atmosphere(m.atmosphere_settings), geo.altitude_m).density_kg_m3;
   const double v = earth::relative_velocity_eci(s.r_eci, s.v_eci, m.earth).norm();
   EXPECT_NEAR(0.5 * rho * v * v * v, 1135.0, 1.2);  // active (0.1 %)
-  const auto& c = check_named(outputs::engineering_checks(o.flight, m, m.problem.declared_limits()), "heat flux at fairing jettison");
+  const auto checks = outputs::engineering_checks(o.flight, m, m.problem.declared_limits());
+  const auto& c = check_named(checks, "heat flux at fairing jettison");
   EXPECT_EQ(c.basis, "the mission's limit");
   EXPECT_NEAR(c.value, 1135.0, 1.2);
   // Case I drops it 60 s into the stage-2 burn at 22 kW/m^2 (docs/models/engineering-checks.md):
