@@ -32,6 +32,8 @@ struct DeclaredLimits {
   std::optional<double> max_dynamic_pressure_Pa;      // [Pa]
   std::optional<double> max_q_alpha_Pa_rad;           // [Pa rad]
   std::optional<double> max_axial_acceleration_m_s2;  // [m/s^2]
+  std::optional<double> max_attitude_rate_rad_s;      // [rad/s]
+  std::optional<double> max_fairing_heat_flux_W_m2;   // [W/m^2]
 };
 
 std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<double>& flight, const Mission& mission,
