@@ -233,7 +233,7 @@ void LaunchProblem::fly(const Eigen::VectorXd& x, const flight::FlightInputs<T>&
         starts_[k](c) = x(v) * vars_[v].scale;
       }
     so.shooting = &plan_;
-    so.threads = mission_.problem.threads;
+    so.threads = problem_.threads;
   }
   flight::simulate_into(out, mission_, in, so);
 }
