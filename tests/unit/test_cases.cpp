@@ -132,7 +132,7 @@ TEST(Cases, Case1AxialAccelerationLimitIsActive) {
   design::LaunchProblem p(m);
   design::SolverOptions so;
   so.verbose = false;
-  const auto o = design::optimize(p, "ipopt", so);
+  const auto o = design::optimize(p, design::Solver::ipopt, so);
   ASSERT_TRUE(design::accepted(o.status)) << o.status;
   double axial_max = 0;
   for (const auto& s : o.flight.samples) axial_max = std::max(axial_max, s.axial_acceleration_m_s2);

@@ -35,7 +35,7 @@ design::OptimizationOutcome solve(const design::PosedMission& m) {
   design::LaunchProblem p(m);
   design::SolverOptions so;
   so.verbose = false;
-  return design::optimize(p, "ipopt", so);
+  return design::optimize(p, design::Solver::ipopt, so);
 }
 
 // Largest rate between consecutive powered samples of one phase [rad/s] (the engineering check's measure).
