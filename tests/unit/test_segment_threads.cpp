@@ -23,7 +23,7 @@ struct Evaluation {
 };
 
 Evaluation evaluate_with_threads(int threads, const Eigen::VectorXd* at) {
-  Mission m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-case1.yaml");
+  io::MissionFile m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-case1.yaml");
   m.problem.transcription = design::Transcription::multiple_shooting;
   m.problem.threads = threads;
   design::LaunchProblem p(m);
@@ -48,7 +48,7 @@ void expect_identical(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const 
 }  // namespace
 
 TEST(SegmentThreadsTest, CaseOneBitIdenticalForAnyThreadCount) {
-  Mission m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-case1.yaml");
+  io::MissionFile m = io::load_mission(std::string(LIFTOFF_SOURCE_DIR) + "/cases/kslv2-case1.yaml");
   m.problem.transcription = design::Transcription::multiple_shooting;
   design::LaunchProblem p(m);
   ASSERT_GT(p.num_segments(), 5);
