@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "kslv2_stages.hpp"
+
 namespace {
 
 using liftoff::staging::FairingSpec;
@@ -22,9 +24,7 @@ using liftoff::staging::StagingResult;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::vector<StageSpec> kslv2() {
-  return {{"S1", 2923.0, 14900.0 / 143100.0}, {"S2", 3093.0, 5300.0 / 41900.0}, {"S3", 3188.0, 1800.0 / 12600.0}};
-}
+std::vector<StageSpec> kslv2() { return liftoff::test::kslv2_stages(); }
 
 // Lift-off mass of the split (dv0, dv1, total - dv0 - dv1); +inf where infeasible or a bound is exceeded.
 double bounded_mass(const std::vector<StageSpec>& s, double total, double dv0, double dv1, double payload,

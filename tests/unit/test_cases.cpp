@@ -17,12 +17,21 @@ using namespace liftoff;
 namespace {
 std::string case_path(const char* name) { return std::string(LIFTOFF_SOURCE_DIR) + "/cases/" + name; }
 
-design::OptimizationOutcome solve_case(const char* file) {
-  const io::MissionFile m = io::load_mission(case_path(file));
+design::OptimizationOutcome solve_mission(const io::MissionFile& m) {
   design::LaunchProblem p(m);
   design::SolverOptions so;
   so.verbose = false;
   return design::optimize(p, design::Solver::ipopt, so);
+}
+
+design::OptimizationOutcome solve_case(const char* file) { return solve_mission(io::load_mission(case_path(file))); }
+
+// Case I with one more line under `optimize:` (the file ends in that section).
+io::MissionFile case1_with(const std::string& optimize_line, const char* name) {
+  std::ifstream f(case_path("kslv2-case1.yaml"));
+  std::stringstream text;
+  text << f.rdbuf() << "  " << optimize_line << "\n";
+  return io::parse_mission(text.str(), name);
 }
 }  // namespace
 
@@ -106,15 +115,9 @@ TEST(Cases, PerturbedStartsReachTheSameOptimum) {
 
 TEST(Cases, StructuralLoadLimitIsActiveAndInDegrees) {
   // Case I plus q alpha <= 10 kPa deg: the pitch-over softens and the limit is active.
-  std::ifstream f(case_path("kslv2-case1.yaml"));
-  std::stringstream text;
-  text << f.rdbuf() << "  max_q_alpha_kPa_deg: 10\n";
-  const io::MissionFile m = io::parse_mission(text.str(), "case1-qalpha.yaml");
+  const io::MissionFile m = case1_with("max_q_alpha_kPa_deg: 10", "case1-qalpha.yaml");
   EXPECT_NEAR(*m.problem.max_q_alpha_Pa_rad, 10e3 * constants::deg, 1e-9);  // 174.5 Pa rad
-  design::LaunchProblem p(m);
-  design::SolverOptions so;
-  so.verbose = false;
-  const auto o = design::optimize(p, design::Solver::ipopt, so);
+  const auto o = solve_mission(m);
   ASSERT_TRUE(design::accepted(o.status)) << o.status;
   double qa_max = 0;
   for (const auto& s : o.flight.samples) qa_max = std::max(qa_max, s.dynamic_pressure_Pa * std::abs(s.alpha_rad));
@@ -125,14 +128,8 @@ TEST(Cases, StructuralLoadLimitIsActiveAndInDegrees) {
 TEST(Cases, Case1AxialAccelerationLimitIsActive) {
   // Case I peaks at 5.80 g (stage-1 burn-out); with a 5 g limit the optimum is heavier and the
   // limit is active, and the engineering check sits on it without being flagged.
-  std::ifstream f(case_path("kslv2-case1.yaml"));
-  std::stringstream text;
-  text << f.rdbuf() << "  max_axial_acceleration_g: 5\n";
-  const io::MissionFile m = io::parse_mission(text.str(), "case1-axial.yaml");
-  design::LaunchProblem p(m);
-  design::SolverOptions so;
-  so.verbose = false;
-  const auto o = design::optimize(p, design::Solver::ipopt, so);
+  const io::MissionFile m = case1_with("max_axial_acceleration_g: 5", "case1-axial.yaml");
+  const auto o = solve_mission(m);
   ASSERT_TRUE(design::accepted(o.status)) << o.status;
   double axial_max = 0;
   for (const auto& s : o.flight.samples) axial_max = std::max(axial_max, s.axial_acceleration_m_s2);

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "kslv2_stages.hpp"
+
 namespace {
 
 using liftoff::staging::FairingSpec;
@@ -21,10 +23,7 @@ using liftoff::staging::StagingResult;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// KSLV-II (Table 2 of the paper; structural fractions held at the exact ratios, reference README section 1).
-std::vector<StageSpec> kslv2() {
-  return {{"S1", 2923.0, 14900.0 / 143100.0}, {"S2", 3093.0, 5300.0 / 41900.0}, {"S3", 3188.0, 1800.0 / 12600.0}};
-}
+std::vector<StageSpec> kslv2() { return liftoff::test::kslv2_stages(); }
 
 double stage_bound(const StageSpec& s) { return -s.exhaust_velocity_m_s * std::log(s.structural_fraction); }
 
