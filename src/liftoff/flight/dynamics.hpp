@@ -130,14 +130,18 @@ void phase_dynamics(const PhaseContext<T>& c, const T& tau_s, const State<T>& y,
     sample->mach = mach;
     sample->thrust_N = thrust;
     sample->drag_N = drag;
-    // Angle of attack: zero by construction in a gravity turn (and its derivative too).
+    // Angle of attack: zero by construction in a gravity turn (and its derivative too). The zero
+    // carries a derivative vector of the flight's length (0 * v_rel_norm): an AD zero without one
+    // meets cos() and abs() below and in the path rows, whose derivative expressions are not
+    // resized to their partner's length (Eigen asserts on that in a build without NDEBUG).
+    const T zero = 0.0 * v_rel_norm;
     if (c.steering.kind == SteeringKind::gravity_turn || value_of(v_rel_norm) < 1e-3) {
-      sample->alpha_rad = T(0.0);
+      sample->alpha_rad = zero;
     } else {
       using std::atan2;
       const Vec3<T> cr = e_thrust.cross(v_rel);
       const T cr2 = cr.squaredNorm();
-      sample->alpha_rad = value_of(cr2) > 1e-20 ? T(atan2(T(sqrt(cr2)), T(e_thrust.dot(v_rel)))) : T(0.0);
+      sample->alpha_rad = value_of(cr2) > 1e-20 ? T(atan2(T(sqrt(cr2)), T(e_thrust.dot(v_rel)))) : zero;
     }
     sample->axial_acceleration_m_s2 = (thrust - drag * cos(sample->alpha_rad)) / m;
     if (c.steering.kind == SteeringKind::pitch_yaw) {
