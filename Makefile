@@ -84,7 +84,7 @@ fuzz: setup
 coverage: setup
 	cmake -S . -B build-coverage -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS="--coverage -O1" \
 	  -DCMAKE_EXE_LINKER_FLAGS=--coverage -DCMAKE_SHARED_LINKER_FLAGS=--coverage \
-	  -DPython3_EXECUTABLE=/usr/bin/python3 $(LAUNCHER) > /dev/null
+	  -DPython3_EXECUTABLE=/usr/bin/python3 > /dev/null
 	cmake --build build-coverage -j$(JOBS) --target liftoff_unit_tests liftoff_cli
 	find build-coverage -name '*.gcda' -delete
 	cd build-coverage && ctest -j$(JOBS) -R '^(cli\.|[A-Z])' -E '^Python' --output-on-failure || true
