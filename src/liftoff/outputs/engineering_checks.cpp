@@ -46,6 +46,23 @@ std::pair<double, std::string> limit_of(const std::optional<double>& mission_si,
 
 }  // namespace
 
+AttitudeExtremes attitude_extremes(const std::vector<flight::StepSample<double>>& samples) {
+  AttitudeExtremes e;
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    const auto& a = samples[i - 1];
+    const auto& b = samples[i];
+    if (a.thrust_N <= 0.0 || b.thrust_N <= 0.0) continue;
+    const double angle = attitude_angle_rad(a.pitch_rad, a.yaw_rad, b.pitch_rad, b.yaw_rad);
+    const double dt = b.time_s - a.time_s;
+    if (a.phase != b.phase && dt < 1e-6) {
+      if (angle > e.step_rad) e.step_rad = angle, e.step_time_s = b.time_s;
+    } else if (a.phase == b.phase && dt > 1e-6) {
+      if (angle / dt > e.rate_rad_s) e.rate_rad_s = angle / dt, e.rate_time_s = b.time_s;
+    }
+  }
+  return e;
+}
+
 double attitude_angle_rad(double p1, double y1, double p2, double y2) {
   const double c = std::sin(p1) * std::sin(p2) + std::cos(p1) * std::cos(p2) * std::cos(y1 - y2);
   // acos loses precision near 0: use the chord of the two unit vectors instead.
@@ -107,19 +124,8 @@ std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<doub
   // Attitude: the largest step where one phase hands over to the next (same instant, same place),
   // and the largest rate between consecutive samples of one phase. Coasting samples (no thrust)
   // do not count: the attitude of an unpowered vehicle steers nothing.
-  double step = 0.0, step_t = 0.0, rate = 0.0, rate_t = 0.0;
-  for (std::size_t i = 1; i < samples.size(); ++i) {
-    const auto& a = samples[i - 1];
-    const auto& b = samples[i];
-    if (a.thrust_N <= 0.0 || b.thrust_N <= 0.0) continue;
-    const double angle = attitude_angle_rad(a.pitch_rad, a.yaw_rad, b.pitch_rad, b.yaw_rad);
-    const double dt = b.time_s - a.time_s;
-    if (a.phase != b.phase && dt < 1e-6) {
-      if (angle > step) step = angle, step_t = b.time_s;
-    } else if (a.phase == b.phase && dt > 1e-6) {
-      if (angle / dt > rate) rate = angle / dt, rate_t = b.time_s;
-    }
-  }
+  const AttitudeExtremes att = attitude_extremes(samples);
+  const double step = att.step_rad, step_t = att.step_time_s, rate = att.rate_rad_s, rate_t = att.rate_time_s;
   out.push_back(make("largest attitude step at a phase boundary", step / kDeg, "deg", step_t, std::nullopt,
                      kMaxAttitudeStep_deg, "a thrust-direction jump above 1 deg is not flyable"));
   {

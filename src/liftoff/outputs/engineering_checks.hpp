@@ -43,4 +43,12 @@ std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<doub
 // north) at the same place [rad]; exact for any yaw when either pitch is vertical.
 double attitude_angle_rad(double pitch1_rad, double yaw1_rad, double pitch2_rad, double yaw2_rad);
 
+// The largest attitude step where one phase hands over to the next (same instant) and the largest
+// rate between consecutive samples of one phase, over powered samples only (the attitude of an
+// unpowered vehicle steers nothing), with the times they occur [rad, rad/s, s].
+struct AttitudeExtremes {
+  double step_rad = 0.0, step_time_s = 0.0, rate_rad_s = 0.0, rate_time_s = 0.0;
+};
+AttitudeExtremes attitude_extremes(const std::vector<flight::StepSample<double>>& samples);
+
 }  // namespace liftoff::outputs

@@ -73,14 +73,7 @@ class AttitudeRate final : public FamilyOf<AttitudeRate> {
 
   // The largest rate between consecutive powered samples of one phase of the re-flight.
   double reflown_value(const Constraint&, const ReflownContext& ctx) const override {
-    double v = 0.0;
-    const auto& s = ctx.reflown.samples;
-    for (std::size_t i = 0; i + 1 < s.size(); ++i) {
-      const double dt = s[i + 1].time_s - s[i].time_s;
-      if (s[i].phase != s[i + 1].phase || s[i].thrust_N <= 0.0 || s[i + 1].thrust_N <= 0.0 || dt <= 1e-6) continue;
-      v = std::max(v, outputs::attitude_angle_rad(s[i].pitch_rad, s[i].yaw_rad, s[i + 1].pitch_rad, s[i + 1].yaw_rad) / dt);
-    }
-    return v;
+    return outputs::attitude_extremes(ctx.reflown.samples).rate_rad_s;
   }
 };
 
