@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 
+#include "liftoff/flight/checkpoint.hpp"
 #include "liftoff/flight/flight_inputs.hpp"
 #include "liftoff/flight/simulate.hpp"
 #include "liftoff/flight/steering/registry.hpp"
@@ -218,11 +219,18 @@ FirstGuess fill_initial_steering(PosedMission& m) {
     // 2. The upper stages: the linear-tangent law whose flight ends at the target altitude (theta_0,
     // inner search) flying level (theta_f, outer search), so that the guess does not insert falling.
     if (!pl.upper.empty()) {
+      // The phases before the upper ones are the same in every trial: flown once (flight/checkpoint.hpp).
+      flight::FlightCheckpoint before_upper;
+      before_upper.phase = pl.upper.front();
+      flight::SimulationOptions keep = quick, upper_only = quick;
+      keep.save = &before_upper;
+      upper_only.resume = &before_upper;
+      flight::simulate(m, flight::nominal_inputs(m), keep);
       double final_gamma = 0.0;
       auto fit_altitude = [&](double theta_f) -> std::optional<double> {
         auto altitude_excess = [&](double theta_0) {  // increasing in theta_0
           set_upper(m, pl, tl, theta_0, theta_f, az.inertial_rad);
-          const auto f = flight::simulate(m, flight::nominal_inputs(m), quick);
+          const auto f = flight::simulate(m, flight::nominal_inputs(m), upper_only);
           if (!f.ok()) return -1e9;
           final_gamma = flight_path_angle(f.final);
           return f.final.r_eci.norm() - m.earth.equatorial_radius_m - g.target_altitude_m;

@@ -9,6 +9,7 @@
 #include <numeric>
 #include <type_traits>
 
+#include "liftoff/flight/checkpoint.hpp"
 #include "liftoff/flight/dynamics.hpp"
 #include "liftoff/flight/segment_pool.hpp"
 #include "liftoff/flight/sized_engines.hpp"
@@ -325,8 +326,42 @@ void simulate_into(FlightResult<T>& res, const Mission& m, const FlightInputs<T>
     res.segments.angles.assign(plan->segments.size(), {});
   }
 
-  for (std::size_t p = 0; p < m.phases.size(); ++p) {
+  // Resume from a kept state, or keep one (flight/checkpoint.hpp): double flights without a plan.
+  std::size_t first_phase = 0;
+  if constexpr (std::is_same_v<T, double>) {
+    if (o.save && !plan) {
+      o.save->kept = false;
+      o.save->inputs = in;
+    }
+    if (o.resume && !plan && resumable(*o.resume, in)) {
+      const FlightCheckpoint& c = *o.resume;
+      res = c.result;
+      y = c.y;
+      mass = c.mass_kg;
+      time = c.time_s;
+      consumed = c.consumed_kg;
+      attached = c.attached;
+      fairing_attached = c.fairing_attached;
+      last = c.last;
+      first_phase = std::size_t(c.phase);
+    }
+  }
+  for (std::size_t p = first_phase; p < m.phases.size(); ++p) {
     const Phase& ph = m.phases[p];
+    if constexpr (std::is_same_v<T, double>) {
+      if (o.save && !plan && int(p) == o.save->phase) {
+        FlightCheckpoint& c = *o.save;
+        c.result = res;
+        c.y = y;
+        c.mass_kg = mass;
+        c.time_s = time;
+        c.consumed_kg = consumed;
+        c.attached = attached;
+        c.fairing_attached = fairing_attached;
+        c.last = last;
+        c.kept = true;
+      }
+    }
     // Segments of this phase: [seg_begin, seg_end) of the plan.
     std::size_t seg_begin = 0, seg_end = 0;
     if (plan) {

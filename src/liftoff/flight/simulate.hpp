@@ -9,7 +9,8 @@ struct Mission;
 
 namespace liftoff::flight {
 
-class SegmentPool;  // flight/segment_pool.hpp
+class SegmentPool;        // flight/segment_pool.hpp
+struct FlightCheckpoint;  // flight/checkpoint.hpp
 
 // Multiple shooting: the flight is cut into segments; every segment after the first starts
 // from a given state (r, v) instead of the end of the previous one, and the end states are
@@ -47,6 +48,11 @@ struct SimulationOptions {
   // The threads themselves, started once for many flights (a problem's); null: a pool of
   // `threads` is made for each phase that has more than one segment.
   SegmentPool* pool = nullptr;
+  // Double flights without a plan (flight/checkpoint.hpp): `save` keeps the flight's state at the
+  // start of phase save->phase; `resume` flies only the phases from resume->phase on, from the
+  // state kept there, when the inputs agree before it (else the whole flight is flown).
+  FlightCheckpoint* save = nullptr;
+  const FlightCheckpoint* resume = nullptr;
 };
 
 // Fixed-step RK4 with the mission's step counts: the whole flight is a smooth function

@@ -1,0 +1,33 @@
+#pragma once
+// A double flight's state at the start of a phase, kept so that later flights which differ only
+// in the steering of that phase and the ones after it fly those phases alone
+// (SimulationOptions::save / resume). The first guess's nested searches vary the upper stages'
+// steering only: the first stage, most of a flight's RK4 steps, is flown once instead of some
+// hundred times, with bit-identical results (the same arithmetic from the same state).
+#include <vector>
+
+#include "liftoff/flight/dynamics.hpp"
+#include "liftoff/flight/flight_inputs.hpp"
+#include "liftoff/flight/records.hpp"
+#include "liftoff/flight/steering.hpp"
+
+namespace liftoff::flight {
+
+struct FlightCheckpoint {
+  int phase = -1;                    // the phase whose start this is; set before the saving flight
+  bool kept = false;                 // the saving flight reached that phase
+  FlightInputs<double> inputs;       // of the saving flight (a resumed one must agree before `phase`)
+  FlightResult<double> result;       // what the flight had recorded up to the phase
+  State<double> y;                   // r, v and the loss integrals
+  double mass_kg = 0.0, time_s = 0.0;
+  std::vector<double> consumed_kg;   // per element (per unit)
+  std::vector<bool> attached;
+  bool fairing_attached = false;
+  Handover<double> last;             // the attitude handed to the phase
+};
+
+// Whether a flight with `inputs` may resume from `c`: the same masses, durations and throttle
+// nodes, and the same steering in the phases before c.phase.
+bool resumable(const FlightCheckpoint& c, const FlightInputs<double>& inputs);
+
+}  // namespace liftoff::flight
