@@ -139,6 +139,11 @@ SolveResult solve_ipopt(NlpProblem& problem, const SolverOptions& options) {
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");  // no banner
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  // The quasi-Newton update as extra rows of one sparse KKT system instead of 2 x 6 right-hand
+  // sides per factorisation: the same steps to rounding (Cases I-III: lift-off masses within 3e-14,
+  // same iterations) and fewer MUMPS calls; with about 300 path-limit rows (Case II) the solve's
+  // linear algebra takes about half the time (docs/architecture.md, "Session 6").
+  app->Options()->SetStringValue("limited_memory_aug_solver", "extended");
   app->Options()->SetNumericValue("tol", options.tolerance);
   app->Options()->SetNumericValue("constr_viol_tol", options.constraint_tolerance);
   // The flight has kinks (drag table, atmosphere layers) that leave ~1e-5 of gradient
