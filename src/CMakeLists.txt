@@ -36,7 +36,7 @@ liftoff_module(outputs DEPS flight PRIVATE_LIBS fmt::fmt Boost::headers)
 liftoff_module(safety DEPS outputs PRIVATE_LIBS fmt::fmt Boost::headers)
 # Optimisation, and the paper's baseline (staging: closed-form sizing, on nothing else).
 liftoff_module(design DEPS safety PUBLIC_LIBS nlohmann_json::nlohmann_json
-  PRIVATE_LIBS fmt::fmt NLopt::nlopt PkgConfig::IPOPT)
+  PRIVATE_LIBS fmt::fmt NLopt::nlopt PkgConfig::IPOPT Boost::headers)
 liftoff_module(staging)
 liftoff_module(sequential DEPS design staging PRIVATE_LIBS fmt::fmt)
 # Files: mission files in, result files out (the only module that writes JSON).

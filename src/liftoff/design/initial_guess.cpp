@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
 #include <functional>
 #include <optional>
@@ -114,15 +115,19 @@ double flight_path_angle(const flight::StateRecord<double>& s) {
   return std::asin(std::clamp(s.r_eci.dot(s.v_eci) / (s.r_eci.norm() * s.v_eci.norm()), -1.0, 1.0));
 }
 
-// Bisection for f(x) = 0 on [lo, hi] with f increasing; nullopt when f does not change sign.
-std::optional<double> bisect(const std::function<double(double)>& f, double lo, double hi, double x_tol) {
-  double flo = f(lo), fhi = f(hi);
+// The root of f(x) = 0 on [lo, hi] with f increasing, to x_tol; nullopt when f does not change
+// sign. TOMS 748 (Alefeld, Potra and Shi 1995; Boost.Math): bracketing, so as safe as bisection,
+// in a few evaluations where bisection takes 12-16 (each is a flight of the vehicle).
+std::optional<double> find_root(const std::function<double(double)>& f, double lo, double hi, double x_tol) {
+  const double flo = f(lo), fhi = f(hi);
   if (flo > 0.0 || fhi < 0.0) return std::nullopt;
-  while (hi - lo > x_tol) {
-    const double mid = 0.5 * (lo + hi);
-    (f(mid) < 0.0 ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
+  if (flo == 0.0) return lo;
+  if (fhi == 0.0) return hi;
+  std::uintmax_t max_evaluations = 100;
+  const auto [a, b] = boost::math::tools::toms748_solve(
+      f, lo, hi, flo, fhi, [x_tol](double l, double h) { return h - l <= x_tol; }, max_evaluations,
+      boost::math::policies::policy<boost::math::policies::evaluation_error<boost::math::policies::ignore_error>>());
+  return 0.5 * (a + b);
 }
 
 double target_altitude(const PosedMission& m) {
@@ -184,7 +189,7 @@ FirstGuess fill_initial_steering(PosedMission& m) {
         if (!f.ok()) return -kPi;
         return flight_path_angle(f.final) - aim_rad;
       };
-      if (auto th = bisect(gamma_excess, kMinPitchOverEnd, kMaxPitchOverEnd, 1e-3 * kDeg)) {
+      if (auto th = find_root(gamma_excess, kMinPitchOverEnd, kMaxPitchOverEnd, 1e-3 * kDeg)) {
         g.pitch_over_end_rad = *th;
         g.searched = true;
       } else if (gamma_excess(kMaxPitchOverEnd) < 0.0) {
@@ -206,7 +211,7 @@ FirstGuess fill_initial_steering(PosedMission& m) {
           return *q_limit - q_max;
         };
         if (q_margin(g.pitch_over_end_rad) < 0.0) {
-          if (auto th = bisect(q_margin, g.pitch_over_end_rad, kMaxPitchOverEnd, 1e-3 * kDeg)) g.pitch_over_end_rad = *th;
+          if (auto th = find_root(q_margin, g.pitch_over_end_rad, kMaxPitchOverEnd, 1e-3 * kDeg)) g.pitch_over_end_rad = *th;
           else g.pitch_over_end_rad = kMaxPitchOverEnd;
           g.note += "pitch-over eased to meet the dynamic-pressure limit; ";
         }
@@ -235,7 +240,7 @@ FirstGuess fill_initial_steering(PosedMission& m) {
           final_gamma = flight_path_angle(f.final);
           return f.final.r_eci.norm() - m.earth.equatorial_radius_m - g.target_altitude_m;
         };
-        return bisect(altitude_excess, -30.0 * kDeg, 85.0 * kDeg, 0.01 * kDeg);
+        return find_root(altitude_excess, -30.0 * kDeg, 85.0 * kDeg, 0.01 * kDeg);
       };
       // The highest final pitch that still reaches the altitude: the stand-in when no level end exists.
       std::optional<double> highest_fitted;
@@ -246,7 +251,7 @@ FirstGuess fill_initial_steering(PosedMission& m) {
         return final_gamma;
       };
       double theta_f = 0.0;
-      if (auto tf = bisect(gamma_excess, -20.0 * kDeg, 30.0 * kDeg, 0.02 * kDeg)) theta_f = *tf;
+      if (auto tf = find_root(gamma_excess, -20.0 * kDeg, 30.0 * kDeg, 0.02 * kDeg)) theta_f = *tf;
       else g.note += "upper-stage final pitch not bracketed (level insertion), 0 deg taken; ";
       if (!fit_altitude(theta_f) && highest_fitted) {
         theta_f = *highest_fitted;
