@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -116,6 +117,7 @@ LaunchProblem::LaunchProblem(const Mission& m, const ProblemSpec& problem) : mis
   // The rows of every constraint family, in the registry's order (design/constraints/).
   const DeclareContext ctx{m, spec, first, vars_, num_segments(), first_state_var_, start_scales_};
   for (const ConstraintFamily* family : constraint_families()) family->declare(ctx, cons_);
+  rows_read_samples_ = std::any_of(cons_.begin(), cons_.end(), [](const Constraint& c) { return c.reads == RowReads::sample; });
   build_structure(first);
   switch (spec.objective) {
     case Objective::min_liftoff_mass: objective_scale_ = value_of(first.liftoff_mass_kg); break;
@@ -202,8 +204,9 @@ void LaunchProblem::ensure_derivatives(const Eigen::VectorXd& x) {
   const int n = num_variables();
   const auto in = inputs_of<AD>(x);
   auto& fr = ad_flight_;
-  fly<AD>(x, in, fr);
-  if (!fr.ok() || fr.samples.size() < required_samples()) throw EvaluationError(fr.message.empty() ? "flight too short" : fr.message);
+  // Without path rows no row reads a sample: the AD flight records none (about 9 kB each).
+  fly<AD>(x, in, fr, rows_read_samples_);
+  if (!fr.ok() || (rows_read_samples_ && fr.samples.size() < required_samples())) throw EvaluationError(fr.message.empty() ? "flight too short" : fr.message);
   AD f;
   std::vector<AD>& g = ad_rows_;
   evaluate(fr, in, f, g);
@@ -236,8 +239,10 @@ void LaunchProblem::ensure_derivatives(const Eigen::VectorXd& x) {
 }
 
 template <class T>
-void LaunchProblem::fly(const Eigen::VectorXd& x, const flight::FlightInputs<T>& in, flight::FlightResult<T>& out) {
+void LaunchProblem::fly(const Eigen::VectorXd& x, const flight::FlightInputs<T>& in, flight::FlightResult<T>& out,
+                        bool record_samples) {
   flight::SimulationOptions so;
+  so.record_samples = record_samples;
   if (shooting_) {
     for (int k = 1; k < num_segments(); ++k)
       for (int c = 0; c < 6; ++c) {

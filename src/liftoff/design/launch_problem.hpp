@@ -64,7 +64,7 @@ class LaunchProblem : public NlpProblem {
   void ensure_values(const Eigen::VectorXd& x);
   void ensure_derivatives(const Eigen::VectorXd& x);
   template <class T>
-  void fly(const Eigen::VectorXd& x, const flight::FlightInputs<T>& in, flight::FlightResult<T>& out);
+  void fly(const Eigen::VectorXd& x, const flight::FlightInputs<T>& in, flight::FlightResult<T>& out, bool record_samples = true);
   void build_segments(const flight::FlightInputs<double>& nominal);
   void build_structure(const flight::FlightResult<double>& first);
   // The Jacobian column of derivative slot q of a row flown in `segment` (-1: none).
@@ -102,6 +102,7 @@ class LaunchProblem : public NlpProblem {
   std::vector<int> row_segment_;         // segment whose state and angle slots a row reads
   std::vector<int> jac_rows_, jac_cols_;
   std::size_t required_samples_ = 0;  // samples the path constraints index into
+  bool rows_read_samples_ = true;     // some row reads a sample (path, attitude-rate, alignment, zone rows)
   std::shared_ptr<flight::SegmentPool> pool_;  // the segment threads, started at the first flight that uses them
 };
 
