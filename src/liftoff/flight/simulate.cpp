@@ -259,6 +259,12 @@ void simulate_into(FlightResult<T>& res, const Mission& m, const FlightInputs<T>
     for (const T& x : k) in_value.throttle.back().push_back(value_of(x));
   }
   const std::vector<int> steps = resolve_step_counts(m, in_value);
+  // Room for every sample of a fixed-step flight at once (one per step, one per phase end): grown
+  // phase by phase, the vector reallocated during a problem's first flight and touched every page of
+  // each larger copy (an AD sample is about 9 kB; a first touch costs about 12 us on the reference
+  // VM: docs/architecture.md, "Session 6"). An emptied result keeps its capacity.
+  if (o.record_samples && !o.adaptive)
+    res.samples.reserve(std::accumulate(steps.begin(), steps.end(), std::size_t(0)) + steps.size());
 
   // Initial state: on the pad, turning with the Earth (ECI = ECEF at t = 0).
   const earth::Geodetic<double> site{m.launch_site.latitude_rad, m.launch_site.longitude_rad,
