@@ -4,6 +4,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -611,9 +612,18 @@ MissionFile load_mission(const std::string& path) {
     throw InputError(fmt::format("{}: the file is {} bytes; a mission file may have at most {}", path, st.st_size, limits::max_file_bytes));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open the mission file", path));
-  std::string text(limits::max_file_bytes + 1, '\0');
+  // The stated size and one byte more (a file that grew since stat is read on, up to one byte past
+  // the limit), not the limit itself: 1 MiB zeroed is 256 fresh pages.
+  std::string text(static_cast<std::size_t>(st.st_size) + 1, '\0');
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
+  std::size_t got = static_cast<std::size_t>(in.gcount());
+  while (got == text.size() && text.size() <= limits::max_file_bytes) {  // it grew: read on, to the limit
+    text.resize(std::min(2 * text.size(), limits::max_file_bytes + 1));
+    in.read(text.data() + got, static_cast<std::streamsize>(text.size() - got));
+    got += static_cast<std::size_t>(in.gcount());
+    if (in.gcount() == 0) break;
+  }
+  text.resize(got);  // parse_mission refuses more than the limit
   return parse_mission(text, path);
 }
 
