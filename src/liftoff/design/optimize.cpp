@@ -76,9 +76,14 @@ OptimizationOutcome optimize(LaunchProblem& problem, Solver solver, const Solver
   if (out.reflown.ok()) {
     // The evaluator indexes path rows by fixed-step sample; on the dense re-flight each family
     // says what stands for them (path limits: the maxima over all its samples).
-    flight::FlightResult<double> dense = out.reflown;
-    dense.samples.resize(std::max(dense.samples.size(), problem.required_samples()));
-    const std::vector<double> all = problem.constraint_values(dense, out.inputs);
+    std::vector<double> all;
+    if (out.reflown.samples.size() >= problem.required_samples()) {
+      all = problem.constraint_values(out.reflown, out.inputs);
+    } else {  // padded (a copy) so that every row's sample index exists
+      flight::FlightResult<double> dense = out.reflown;
+      dense.samples.resize(problem.required_samples());
+      all = problem.constraint_values(dense, out.inputs);
+    }
     std::size_t row = 0;
     std::map<std::string, bool> group_done;
     for (std::size_t i = 0; i < cons.size(); ++i) {

@@ -101,6 +101,11 @@ void rk4_phase(const PhaseContext<T>& c, State<T>& y, int steps, int first, int 
   }
 }
 
+// Output intervals of an adaptive phase: samples at their starts, the phase end by the caller.
+int adaptive_output_count(double duration_s, double output_step_s) {
+  return std::max(1, static_cast<int>(std::ceil(duration_s / output_step_s)));
+}
+
 // Accuracy reference: adaptive Dormand-Prince 5(4) with dense output (Boost.Odeint).
 void adaptive_phase(const PhaseContext<double>& c, State<double>& y, int phase_index,
                     const SimulationOptions& o, std::vector<StepSample<double>>* samples,
@@ -116,7 +121,7 @@ void adaptive_phase(const PhaseContext<double>& c, State<double>& y, int phase_i
     for (int i = 0; i < 10; ++i) dxa[i] = dys(i);
   };
   std::vector<double> times;
-  const int n = std::max(1, static_cast<int>(std::ceil(c.duration_s / o.output_step_s)));
+  const int n = adaptive_output_count(c.duration_s, o.output_step_s);
   for (int i = 0; i <= n; ++i) times.push_back(c.duration_s * i / n);
   auto stepper = make_dense_output(o.absolute_tolerance, o.relative_tolerance,
                                    runge_kutta_dopri5<Arr>());
@@ -265,6 +270,13 @@ void simulate_into(FlightResult<T>& res, const Mission& m, const FlightInputs<T>
   // VM: docs/architecture.md, "Session 6"). An emptied result keeps its capacity.
   if (o.record_samples && !o.adaptive)
     res.samples.reserve(std::accumulate(steps.begin(), steps.end(), std::size_t(0)) + steps.size());
+  if constexpr (std::is_same_v<T, double>) {  // the adaptive flight: its output times (adaptive_phase) and phase ends
+    if (o.record_samples && o.adaptive) {
+      std::size_t n = 0;
+      for (double d : phase_durations(m, in_value)) n += adaptive_output_count(d, o.output_step_s) + 1;
+      res.samples.reserve(n);
+    }
+  }
 
   // Initial state: on the pad, turning with the Earth (ECI = ECEF at t = 0).
   const earth::Geodetic<double> site{m.launch_site.latitude_rad, m.launch_site.longitude_rad,
