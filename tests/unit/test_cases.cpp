@@ -39,7 +39,7 @@ struct PaperCase {
   const char* file;
   double liftoff_mass_kg;  // paper, simultaneous column
   double tolerance;        // relative; see docs/validation.md for Case II
-  double pinned_kg;        // our own optimum (docs/validation.md), held within 0.05 %
+  double pinned_kg;        // our own optimum (docs/validation.md, session 6), held to 1e-6 relative
 };
 
 class Cases : public ::testing::TestWithParam<PaperCase> {};
@@ -53,13 +53,13 @@ TEST_P(Cases, ConvergeWithinTolerancesOfThePaper) {
     EXPECT_TRUE(r.reflown_satisfied) << c.file << ": re-flown " << r.name << " = " << r.reflown_value;
   }
   EXPECT_NEAR(o.flight.liftoff_mass_kg / c.liftoff_mass_kg, 1.0, c.tolerance) << c.file;
-  EXPECT_NEAR(o.flight.liftoff_mass_kg / c.pinned_kg, 1.0, 5e-4) << c.file << ": our optimum moved";
+  EXPECT_NEAR(o.flight.liftoff_mass_kg / c.pinned_kg, 1.0, 1e-6) << c.file << ": our optimum moved";
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, Cases,
-                         ::testing::Values(PaperCase{"kslv2-case1.yaml", 154185.0, 0.02, 154406.0},
-                                           PaperCase{"kslv2-case2.yaml", 166224.0, 0.07, 175866.0},
-                                           PaperCase{"kslv2-case3.yaml", 155388.0, 0.02, 154437.0}),
+                         ::testing::Values(PaperCase{"kslv2-case1.yaml", 154185.0, 0.02, 154406.4397},
+                                           PaperCase{"kslv2-case2.yaml", 166224.0, 0.07, 175866.2132},
+                                           PaperCase{"kslv2-case3.yaml", 155388.0, 0.02, 154436.7515}),
                          [](const ::testing::TestParamInfo<PaperCase>& i) {
                            std::string n = i.param.file;
                            return n.substr(6, 5);  // "case1"
