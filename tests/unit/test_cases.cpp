@@ -11,6 +11,7 @@
 #include "liftoff/design/optimize.hpp"
 #include "liftoff/io/mission_file.hpp"
 #include "liftoff/outputs/engineering_checks.hpp"
+#include "case_tools.hpp"
 
 using namespace liftoff;
 
@@ -151,4 +152,19 @@ TEST(Cases, MaxFinalMassWithAFreeCutOff) {
   const double left = 10800.0 - 21.5 * last.duration_s;  // propellant still on board
   EXPECT_GT(left, 0.0);
   EXPECT_NEAR(o.flight.final.mass_kg, 3000.0 + 1800.0 + left, 1e-6);
+}
+
+// A launch from the equator (Sea Launch's site latitude): the pad lies on the equatorial plane, where
+// the generic AD arithmetic of the geodetic height is NaN (IPOPT stopped at iteration 0 with
+// "invalid number"); with the height's preaccumulated derivatives (earth/frames.hpp) it converges,
+// lighter than Case I's 80 deg from 34.4 deg N (eastward into 10 deg: the Earth's turn helps).
+TEST(Cases, ALaunchFromTheEquatorConverges) {
+  std::string text = liftoff::test::case_text("kslv2-case1.yaml");
+  text = liftoff::test::replaced(text, "latitude_deg: 34.4, longitude_deg: 127.5, altitude_m: 140",
+                                 "latitude_deg: 0, longitude_deg: 154, altitude_m: 0");
+  text = liftoff::test::replaced(text, "inclination_deg: 80", "inclination_deg: 10");
+  const auto o = solve_mission(io::parse_mission(text, "equator.yaml"));
+  ASSERT_TRUE(design::accepted(o.status)) << o.status << ": " << o.status_reason;
+  for (const auto& r : o.constraints) EXPECT_TRUE(r.reflown_satisfied) << r.name << " = " << r.reflown_value;
+  EXPECT_LT(o.flight.liftoff_mass_kg, 154406.0);
 }

@@ -1,6 +1,8 @@
 // Frames and gravity against independent values.
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "liftoff/earth/frames.hpp"
 #include "liftoff/earth/gravity.hpp"
 
@@ -99,4 +101,42 @@ TEST(Frames, GeodeticAltitudeFromEciAnyTime) {
     EXPECT_NEAR(c.value(), std::pow(x, 1.0 / 3.0), 1e-14 * std::pow(x, 1.0 / 3.0));
     EXPECT_NEAR(c.derivatives()(0), std::pow(x, -2.0 / 3.0) / 3.0, 1e-14 * std::pow(x, -2.0 / 3.0));
   }
+}
+
+// The height's AD overload (preaccumulation through a 2-entry AD scalar): the value of the double
+// path bit for bit, and derivatives equal to the generic AD arithmetic (geodetic_from_ecef's height,
+// the same Vermeille terms on the flight's AD type) and to central differences; with derivative
+// vectors of 5 entries of which 3 carry r, on the ellipsoid and on the sphere, from below ground to GEO;
+// on the equatorial plane (a launch from the equator) the derivatives of h = |r| - a.
+TEST(Frames, GeodeticAltitudeADMatchesTheGenericArithmetic) {
+  const earth::EarthModel ellipsoid, sphere = earth::EarthModel::sphere();
+  for (const earth::EarthModel& e : {std::cref(ellipsoid), std::cref(sphere)})
+    for (double lat : {-89.0, -34.4, 0.0, 34.4, 80.0})
+      for (double h : {-100.0, 140.0, 59e3, 300e3, 36000e3}) {
+        const Vec3d r = earth::ecef_from_geodetic(earth::Geodetic<double>{lat * kDeg, 127.5 * kDeg, h}, e);
+        Vec3<AD> ra;
+        for (int i = 0; i < 3; ++i) {
+          ra(i) = AD(r(i), DerivativeVector::Zero(5));
+          ra(i).derivatives()(i + 1) = 1.0;  // slots 1..3; 0 and 4 carry nothing
+        }
+        const AD fast = earth::geodetic_altitude(ra, e);
+        const AD generic = earth::geodetic_from_ecef(ra, e).altitude_m;
+        EXPECT_EQ(fast.value(), earth::geodetic_altitude(r, e)) << lat << " " << h;
+        if (lat == 0.0 && &e == &ellipsoid) {  // the generic arithmetic is NaN on the equatorial plane
+          EXPECT_FALSE(generic.derivatives().allFinite());
+          for (int i = 0; i < 3; ++i) EXPECT_NEAR(fast.derivatives()(i + 1), r(i) / r.norm(), 1e-15);  // h = |r| - a
+          continue;
+        }
+        ASSERT_EQ(fast.derivatives().size(), 5);
+        EXPECT_EQ(fast.derivatives()(0), 0.0);
+        EXPECT_EQ(fast.derivatives()(4), 0.0);
+        for (int i = 0; i < 3; ++i) {
+          EXPECT_NEAR(fast.derivatives()(i + 1), generic.derivatives()(i + 1), 1e-13) << lat << " " << h << " " << i;
+          Vec3d up = r, down = r;
+          up(i) += 1.0;
+          down(i) -= 1.0;
+          const double fd = (earth::geodetic_altitude(up, e) - earth::geodetic_altitude(down, e)) / 2.0;
+          EXPECT_NEAR(fast.derivatives()(i + 1), fd, 1e-7) << lat << " " << h << " " << i;
+        }
+      }
 }

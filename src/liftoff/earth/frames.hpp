@@ -4,6 +4,8 @@
 // height above the ellipsoid [m]. Local: east-north-up at a point.
 // Naming: r_eci, v_eci (inertial velocity, ECI axes), v_rel_eci (velocity relative
 // to the rotating Earth, ECI axes), r_ecef.
+#include <algorithm>
+
 #include "liftoff/earth/earth_model.hpp"
 #include "liftoff/earth/scalar.hpp"
 
@@ -69,7 +71,7 @@ VermeilleTerms<T> vermeille_terms(const T& rho2, const T& z, const EarthModel& e
   const T q = (1.0 - e2) / (a * a) * z * z;
   const T r = (p + q - e4) / 6.0;
   const T s = e4 * p * q / (4.0 * r * r * r);
-  const T t = cbrt(1.0 + s + sqrt(s * (2.0 + s)));
+  const T t = cbrt(T(1.0 + s + sqrt(s * (2.0 + s))));
   const T u = r * (1.0 + t + 1.0 / t);
   const T v = sqrt(u * u + e4 * q);
   const T w = e2 * (u + v - q) / (2.0 * v);
@@ -103,14 +105,45 @@ Geodetic<T> geodetic_from_ecef(const Vec3<T>& r_ecef, const EarthModel& earth) {
 // arithmetic as geodetic_from_ecef(...).altitude_m, without its two arc tangents. It reads z and
 // x^2 + y^2 only, so r may be in any frame whose z axis is the rotation axis (ECEF or ECI).
 template <class T>
-T geodetic_altitude(const Vec3<T>& r, const EarthModel& earth) {
+T geodetic_height(const T& rho2, const T& z, const EarthModel& earth) {
   using std::sqrt;
   const double a = earth.equatorial_radius_m, e2 = earth.eccentricity_squared();
-  const T z = r.z();
-  const T rho2 = r.x() * r.x() + r.y() * r.y();
   if (e2 == 0.0) return sqrt(rho2 + z * z) - a;
   const VermeilleTerms<T> v = vermeille_terms(rho2, z, earth);
   return (v.k + e2 - 1.0) / v.k * v.dz;
+}
+
+template <class T>
+T geodetic_altitude(const Vec3<T>& r, const EarthModel& earth) {
+  return geodetic_height(T(r.x() * r.x() + r.y() * r.y()), T(r.z()), earth);
+}
+
+// The optimizer's AD scalar (preaccumulation): the height's two partial derivatives, by x^2 + y^2
+// and by z, from Vermeille's arithmetic on a 2-entry fixed-size AD scalar, chained once onto the
+// derivative vectors of r; instead of carrying the flight's whole derivative vector through some
+// 40 operations. The same height (the same double operations); derivatives equal to rounding
+// (tests/unit/test_earth.cpp checks both against the generic AD path and central differences),
+// and finite on the equatorial plane, where the generic path's are NaN.
+inline AD geodetic_altitude(const Vec3<AD>& r, const EarthModel& earth) {
+  using Local = Eigen::AutoDiffScalar<Eigen::Vector2d>;
+  const double x = r.x().value(), y = r.y().value();
+  const Local h = geodetic_height(Local(x * x + y * y, Eigen::Vector2d(1.0, 0.0)),
+                                  Local(r.z().value(), Eigen::Vector2d(0.0, 1.0)), earth);
+  double dh_drho2 = h.derivatives()(0), dh_dz = h.derivatives()(1);
+  if (r.z().value() == 0.0 && !h.derivatives().allFinite()) {
+    // On the equatorial plane Vermeille's sqrt(s (2 + s)) meets s = 0, whose own derivative is
+    // infinite (times ds/dz = 0: NaN) though the height's is not: there the ellipsoid's normal is
+    // radial, h = rho - a, so dh/d(rho^2) = 1 / (2 rho) and dh/dz = 0 (a launch from the equator).
+    dh_drho2 = 0.5 / std::sqrt(x * x + y * y);
+    dh_dz = 0.0;
+  }
+  int n = 0;
+  for (int i = 0; i < 3; ++i) n = std::max(n, static_cast<int>(r(i).derivatives().size()));
+  DerivativeVector d = DerivativeVector::Zero(n);
+  const double chain[3] = {2.0 * x * dh_drho2, 2.0 * y * dh_drho2, dh_dz};
+  for (int i = 0; i < 3; ++i)
+    if (r(i).derivatives().size() == n) d += chain[i] * r(i).derivatives();
+  return AD(h.value(), d);
 }
 
 // Local east-north-up unit vectors at a geodetic point, in ECEF axes.

@@ -53,4 +53,9 @@ inline liftoff::AD cbrt(const liftoff::AD& x) {
   const double c = std::cbrt(x.value());
   return liftoff::AD(c, x.derivatives() / (3.0 * c * c));
 }
+// The same for the small fixed-size AD scalar of the height's preaccumulation (earth/frames.hpp).
+inline AutoDiffScalar<Vector2d> cbrt(const AutoDiffScalar<Vector2d>& x) {
+  const double c = std::cbrt(x.value());
+  return AutoDiffScalar<Vector2d>(c, x.derivatives() / (3.0 * c * c));
+}
 }  // namespace Eigen
