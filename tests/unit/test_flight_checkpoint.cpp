@@ -62,7 +62,7 @@ void check_every_phase(const char* file) {
     ASSERT_TRUE(first.ok()) << first.message;
     ASSERT_TRUE(c.kept);
     const auto in = steered(nominal, k, 0.3 * constants::deg);
-    ASSERT_TRUE(flight::resumable(c, in));
+    ASSERT_TRUE(flight::resumable(c, m, in));
     expect_same_flight(flight::simulate(m, in, resume), flight::simulate(m, in));
     ++resumed;
     // Inputs that differ before the kept phase: not resumable, the whole flight is flown.
@@ -70,12 +70,14 @@ void check_every_phase(const char* file) {
     bool differs = false;
     for (double v : nominal.steering[k - 1]) differs = differs || std::isfinite(v);
     if (differs) {
-      EXPECT_FALSE(flight::resumable(c, earlier));
+      EXPECT_FALSE(flight::resumable(c, m, earlier));
       expect_same_flight(flight::simulate(m, earlier, resume), flight::simulate(m, earlier));
     }
     auto heavier = in;
     heavier.payload_mass_kg += 1.0;
-    EXPECT_FALSE(flight::resumable(c, heavier));
+    EXPECT_FALSE(flight::resumable(c, m, heavier));
+    const io::MissionFile other = m;  // an equal mission, another object
+    EXPECT_FALSE(flight::resumable(c, other, in));
   }
   EXPECT_EQ(resumed, int(n) - 1);
 }
@@ -98,5 +100,5 @@ TEST(FlightCheckpoint, AFlightThatDoesNotReachThePhaseKeepsNothing) {
   const auto f = flight::simulate(m, in, keep);
   ASSERT_FALSE(f.ok());
   EXPECT_FALSE(c.kept);
-  EXPECT_FALSE(flight::resumable(c, in));
+  EXPECT_FALSE(flight::resumable(c, m, in));
 }

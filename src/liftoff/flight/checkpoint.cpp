@@ -2,9 +2,9 @@
 
 namespace liftoff::flight {
 
-bool resumable(const FlightCheckpoint& c, const FlightInputs<double>& in) {
+bool resumable(const FlightCheckpoint& c, const Mission& mission, const FlightInputs<double>& in) {
   const auto& k = c.inputs;
-  if (!c.kept || c.phase < 0 || in.steering.size() != k.steering.size() || std::size_t(c.phase) > k.steering.size())
+  if (!c.kept || c.mission != &mission || c.phase < 0 || in.steering.size() != k.steering.size() || std::size_t(c.phase) > k.steering.size())
     return false;
   for (int p = 0; p < c.phase; ++p)
     if (in.steering[p] != k.steering[p]) return false;

@@ -15,6 +15,7 @@ namespace liftoff::flight {
 
 struct FlightCheckpoint {
   int phase = -1;                    // the phase whose start this is; set before the saving flight
+  const Mission* mission = nullptr;  // the saving flight's (a resumed one must fly the same object)
   bool kept = false;                 // the saving flight reached that phase
   FlightInputs<double> inputs;       // of the saving flight (a resumed one must agree before `phase`)
   FlightResult<double> result;       // what the flight had recorded up to the phase
@@ -26,8 +27,8 @@ struct FlightCheckpoint {
   Handover<double> last;             // the attitude handed to the phase
 };
 
-// Whether a flight with `inputs` may resume from `c`: the same masses, durations and throttle
-// nodes, and the same steering in the phases before c.phase.
-bool resumable(const FlightCheckpoint& c, const FlightInputs<double>& inputs);
+// Whether a flight of `mission` with `inputs` may resume from `c`: the same mission object, the same
+// masses, durations and throttle nodes, and the same steering in the phases before c.phase.
+bool resumable(const FlightCheckpoint& c, const Mission& mission, const FlightInputs<double>& inputs);
 
 }  // namespace liftoff::flight

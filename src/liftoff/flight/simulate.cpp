@@ -349,9 +349,10 @@ void simulate_into(FlightResult<T>& res, const Mission& m, const FlightInputs<T>
   if constexpr (std::is_same_v<T, double>) {
     if (o.save && !plan) {
       o.save->kept = false;
+      o.save->mission = &m;
       o.save->inputs = in;
     }
-    if (o.resume && !plan && resumable(*o.resume, in)) {
+    if (o.resume && !plan && resumable(*o.resume, m, in)) {
       const FlightCheckpoint& c = *o.resume;
       res = c.result;
       y = c.y;
