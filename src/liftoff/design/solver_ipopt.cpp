@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include "liftoff/design/nlp.hpp"
 #include "liftoff/design/stagnation.hpp"
@@ -57,8 +58,15 @@ class Adapter : public Ipopt::TNLP {
   bool eval_f(Index n, const Number* x, bool, Number& f) override {
     return guarded([&] {
       f = p_.objective(Eigen::Map<const Eigen::VectorXd>(x, n));
-      return std::isfinite(f);
+      return finite_or_noted(std::isfinite(f), [] { return std::string("the objective"); });
     });
+  }
+  // The first value or derivative that was not finite, in words (IPOPT then stops with "invalid
+  // number" at the starting point, or shortens its step at a trial point): the solve's message.
+  template <class Where>
+  bool finite_or_noted(bool finite, Where where) {
+    if (!finite && non_finite_.empty()) non_finite_ = fmt::format("{} is not finite (evaluation after iteration {})", where(), iterations_);
+    return finite;
   }
   bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
     return guarded([&] { return grad_f(n, x, g); });
@@ -67,7 +75,11 @@ class Adapter : public Ipopt::TNLP {
     Eigen::VectorXd grad;
     p_.gradient(Eigen::Map<const Eigen::VectorXd>(x, n), grad);
     for (Index i = 0; i < n; ++i) g[i] = grad(i);
-    return grad.allFinite();
+    return finite_or_noted(grad.allFinite(), [&] {
+      Index i = 0;
+      while (i + 1 < n && std::isfinite(grad(i))) ++i;
+      return fmt::format("the objective's derivative by '{}'", p_.variable_name(int(i)));
+    });
   }
   bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
     return guarded([&] { return g_of(n, x, m, g); });
@@ -76,7 +88,11 @@ class Adapter : public Ipopt::TNLP {
     Eigen::VectorXd gv;
     p_.constraints(Eigen::Map<const Eigen::VectorXd>(x, n), gv);
     for (Index i = 0; i < m; ++i) g[i] = gv(i);
-    return gv.allFinite();
+    return finite_or_noted(gv.allFinite(), [&] {
+      Index i = 0;
+      while (i + 1 < m && std::isfinite(gv(i))) ++i;
+      return fmt::format("the constraint '{}'", p_.constraint_name(int(i)));
+    });
   }
   bool eval_jac_g(Index n, const Number* x, bool, Index m, Index, Index* rows, Index* cols, Number* values) override {
     (void)m;
@@ -87,7 +103,11 @@ class Adapter : public Ipopt::TNLP {
     return guarded([&] {
       p_.jacobian(Eigen::Map<const Eigen::VectorXd>(x, n), jac_);
       for (std::size_t k = 0; k < rows_.size(); ++k) values[k] = jac_(rows_[k], cols_[k]);
-      return jac_.allFinite();
+      return finite_or_noted(jac_.allFinite(), [&] {
+        Eigen::Index r = 0, c = 0;
+        (!jac_.array().isFinite()).cast<int>().maxCoeff(&r, &c);
+        return fmt::format("the derivative of '{}' by '{}'", p_.constraint_name(int(r)), p_.variable_name(int(c)));
+      });
     });
   }
   bool intermediate_callback(Ipopt::AlgorithmMode mode, Index iter, Number obj, Number inf_pr, Number inf_du, Number,
@@ -112,6 +132,7 @@ class Adapter : public Ipopt::TNLP {
   NlpProblem& p_;
   SolverOptions o_;
   int iterations_ = 0;
+  std::string non_finite_;  // the first value or derivative that was not finite (finite_or_noted)
   StagnationMonitor stagnation_;
   bool stagnated_ = false;
   Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
@@ -187,6 +208,9 @@ SolveResult solve_ipopt(NlpProblem& problem, const SolverOptions& options) {
     default: r.status = SolveStatus::failed; break;
   }
   r.message = fmt::format("IPOPT return status {}", static_cast<int>(st));
+  if (st == Ipopt::Invalid_Number_Detected && !nlp->non_finite_.empty())
+    r.message = fmt::format("IPOPT stopped at a value that is not a number: {} (IPOPT return status {})", nlp->non_finite_,
+                            static_cast<int>(st));
   if (st == Ipopt::User_Requested_Stop && nlp->stagnated_) {
     const auto& s = nlp->stagnation_;
     r.status = SolveStatus::stagnated;
