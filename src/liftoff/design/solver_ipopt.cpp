@@ -163,7 +163,7 @@ SolveResult solve_ipopt(NlpProblem& problem, const SolverOptions& options) {
   // The quasi-Newton update as extra rows of one sparse KKT system instead of 2 x 6 right-hand
   // sides per factorisation: the same steps to rounding (Cases I-III: lift-off masses within 3e-14,
   // same iterations) and fewer MUMPS calls; with about 300 path-limit rows (Case II) the solve's
-  // linear algebra takes about half the time (docs/architecture.md, "Session 6").
+  // IPOPT CPU without the evaluations falls by about a third (docs/architecture.md, "Whole-process speed, session 6").
   app->Options()->SetStringValue("limited_memory_aug_solver", "extended");
   app->Options()->SetNumericValue("tol", options.tolerance);
   app->Options()->SetNumericValue("constr_viol_tol", options.constraint_tolerance);

@@ -267,7 +267,7 @@ void simulate_into(FlightResult<T>& res, const Mission& m, const FlightInputs<T>
   // Room for every sample of a fixed-step flight at once (one per step, one per phase end): grown
   // phase by phase, the vector reallocated during a problem's first flight and touched every page of
   // each larger copy (an AD sample is about 9 kB; a first touch costs about 12 us on the reference
-  // VM: docs/architecture.md, "Session 6"). An emptied result keeps its capacity.
+  // VM: docs/architecture.md, "Whole-process speed, session 6"). An emptied result keeps its capacity.
   if (o.record_samples && !o.adaptive)
     res.samples.reserve(std::accumulate(steps.begin(), steps.end(), std::size_t(0)) + steps.size());
   if constexpr (std::is_same_v<T, double>) {  // the adaptive flight: its output times (adaptive_phase) and phase ends
