@@ -56,18 +56,17 @@ TEST(IpoptAdapter, TheToySolvesWhenHealthy) {
   EXPECT_NEAR(r.x(1), 0.5, 1e-6);
 }
 
-TEST(IpoptAdapter, ANonFiniteJacobianEntryIsNamed) {
+// The message of a solve poisoned one way, which must name the entry.
+static void expect_named(bool jacobian, const std::string& words) {
   Toy t;
-  t.nan_jacobian = true;
+  (jacobian ? t.nan_jacobian : t.nan_gradient) = true;
   const auto r = solve(t);
   EXPECT_EQ(r.status, design::SolveStatus::failed);
-  EXPECT_NE(r.message.find("the derivative of 'sum' by 'second' is not finite"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find(words), std::string::npos) << r.message;
 }
 
+TEST(IpoptAdapter, ANonFiniteJacobianEntryIsNamed) { expect_named(true, "the derivative of 'sum' by 'second' is not finite"); }
+
 TEST(IpoptAdapter, ANonFiniteGradientEntryIsNamed) {
-  Toy t;
-  t.nan_gradient = true;
-  const auto r = solve(t);
-  EXPECT_EQ(r.status, design::SolveStatus::failed);
-  EXPECT_NE(r.message.find("the objective's derivative by 'second' is not finite"), std::string::npos) << r.message;
+  expect_named(false, "the objective's derivative by 'second' is not finite");
 }
