@@ -122,11 +122,11 @@ TEST(Frames, GeodeticAltitudeADMatchesTheGenericArithmetic) {
         const AD fast = earth::geodetic_altitude(ra, e);
         const AD generic = earth::geodetic_from_ecef(ra, e).altitude_m;
         EXPECT_EQ(fast.value(), earth::geodetic_altitude(r, e)) << lat << " " << h;
-        if (lat == 0.0 && &e == &ellipsoid) {  // the generic arithmetic is NaN on the equatorial plane
-          EXPECT_FALSE(generic.derivatives().allFinite());
-          for (int i = 0; i < 3; ++i) EXPECT_NEAR(fast.derivatives()(i + 1), r(i) / r.norm(), 1e-15);  // h = |r| - a
-          continue;
-        }
+        if (lat == 0.0 && &e == &ellipsoid)  // on the equatorial plane h = |r| - a, for both paths
+          for (int i = 0; i < 3; ++i) {
+            EXPECT_NEAR(fast.derivatives()(i + 1), r(i) / r.norm(), 1e-15);
+            EXPECT_NEAR(generic.derivatives()(i + 1), r(i) / r.norm(), 1e-15);
+          }
         ASSERT_EQ(fast.derivatives().size(), 5);
         EXPECT_EQ(fast.derivatives()(0), 0.0);
         EXPECT_EQ(fast.derivatives()(4), 0.0);

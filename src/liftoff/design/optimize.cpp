@@ -76,14 +76,15 @@ OptimizationOutcome optimize(LaunchProblem& problem, Solver solver, const Solver
   if (out.reflown.ok()) {
     // The evaluator indexes path rows by fixed-step sample; on the dense re-flight each family
     // says what stands for them (path limits: the maxima over all its samples).
-    std::vector<double> all;
-    if (out.reflown.samples.size() >= problem.required_samples()) {
-      all = problem.constraint_values(out.reflown, out.inputs);
-    } else {  // padded (a copy) so that every row's sample index exists
-      flight::FlightResult<double> dense = out.reflown;
-      dense.samples.resize(problem.required_samples());
-      all = problem.constraint_values(dense, out.inputs);
+    // Padded (a copy) only where it has fewer samples than a row's index.
+    flight::FlightResult<double> padded;
+    const flight::FlightResult<double>* dense = &out.reflown;
+    if (out.reflown.samples.size() < problem.required_samples()) {
+      padded = out.reflown;
+      padded.samples.resize(problem.required_samples());
+      dense = &padded;
     }
+    const std::vector<double> all = problem.constraint_values(*dense, out.inputs);
     std::size_t row = 0;
     std::map<std::string, bool> group_done;
     for (std::size_t i = 0; i < cons.size(); ++i) {

@@ -71,7 +71,11 @@ VermeilleTerms<T> vermeille_terms(const T& rho2, const T& z, const EarthModel& e
   const T q = (1.0 - e2) / (a * a) * z * z;
   const T r = (p + q - e4) / 6.0;
   const T s = e4 * p * q / (4.0 * r * r * r);
-  const T t = cbrt(T(1.0 + s + sqrt(s * (2.0 + s))));
+  // On the equatorial plane (z = 0) s = 0, where sqrt's own derivative is infinite (times ds = 0:
+  // NaN for an AD scalar) though the height's is not: t + 1/t, all that u reads, is flat in t at
+  // t = 1, so the root may carry a zero derivative there. The same value (0) for double.
+  const T root = s == 0.0 ? T(0.0 * s) : T(sqrt(s * (2.0 + s)));
+  const T t = cbrt(T(1.0 + s + root));
   const T u = r * (1.0 + t + 1.0 / t);
   const T v = sqrt(u * u + e4 * q);
   const T w = e2 * (u + v - q) / (2.0 * v);
@@ -122,21 +126,13 @@ T geodetic_altitude(const Vec3<T>& r, const EarthModel& earth) {
 // and by z, from Vermeille's arithmetic on a 2-entry fixed-size AD scalar, chained once onto the
 // derivative vectors of r; instead of carrying the flight's whole derivative vector through some
 // 40 operations. The same height (the same double operations); derivatives equal to rounding
-// (tests/unit/test_earth.cpp checks both against the generic AD path and central differences),
-// and finite on the equatorial plane, where the generic path's are NaN.
+// (tests/unit/test_earth.cpp checks both against the generic AD path and central differences).
 inline AD geodetic_altitude(const Vec3<AD>& r, const EarthModel& earth) {
   using Local = Eigen::AutoDiffScalar<Eigen::Vector2d>;
   const double x = r.x().value(), y = r.y().value();
   const Local h = geodetic_height(Local(x * x + y * y, Eigen::Vector2d(1.0, 0.0)),
                                   Local(r.z().value(), Eigen::Vector2d(0.0, 1.0)), earth);
-  double dh_drho2 = h.derivatives()(0), dh_dz = h.derivatives()(1);
-  if (r.z().value() == 0.0 && !h.derivatives().allFinite()) {
-    // On the equatorial plane Vermeille's sqrt(s (2 + s)) meets s = 0, whose own derivative is
-    // infinite (times ds/dz = 0: NaN) though the height's is not: there the ellipsoid's normal is
-    // radial, h = rho - a, so dh/d(rho^2) = 1 / (2 rho) and dh/dz = 0 (a launch from the equator).
-    dh_drho2 = 0.5 / std::sqrt(x * x + y * y);
-    dh_dz = 0.0;
-  }
+  const double dh_drho2 = h.derivatives()(0), dh_dz = h.derivatives()(1);
   int n = 0;
   for (int i = 0; i < 3; ++i) n = std::max(n, static_cast<int>(r(i).derivatives().size()));
   DerivativeVector d = DerivativeVector::Zero(n);
