@@ -22,6 +22,23 @@ void print_engineering_checks(const nlohmann::json& r) {
   }
 }
 
+// Where the plane turned (docs/result-json.md, "plane_change"): shown when the orbit needs a plane
+// change beyond the pad's direct reach or the thrust spent more than 1 m/s out of the plane.
+void print_plane_change(const nlohmann::json& r) {
+  if (!r.contains("plane_change")) return;
+  const auto& pc = r["plane_change"];
+  if (pc["needed_deg"].get<double>() < 1e-3 && pc["cost_m_s"].get<double>() < 1.0) return;
+  fmt::print("  plane change: {:.3f} deg beyond the pad's direct reach (geocentric latitude {:.3f} deg); cost {:.1f} m/s "
+             "(textbook at apogee: {} m/s)\n",
+             pc["needed_deg"].get<double>(), pc["launch_geocentric_latitude_deg"].get<double>(), pc["cost_m_s"].get<double>(),
+             num(pc["textbook_apogee_delta_v_m_s"]));
+  fmt::print("  {:<36} {:>10} {:>9} {:>14} {:>9} {:>7}\n", "phase", "turn [deg]", "i [deg]", "out-of-plane dv", "cost", "share");
+  for (const auto& p : pc["phases"])
+    fmt::print("  {:<36} {:>10.4f} {:>9.4f} {:>14.1f} {:>9.2f} {:>6.1f}%\n", p["name"].get<std::string>(),
+               p["plane_change_deg"].get<double>(), p["inclination_end_deg"].get<double>(),
+               p["out_of_plane_delta_v_m_s"].get<double>(), p["cost_m_s"].get<double>(), 100.0 * p["cost_share"].get<double>());
+}
+
 void print_flight_summary(const nlohmann::json& s) {
   fmt::print("{}\n", s.value("mission", std::string()));
   fmt::print("  flight: {}\n", s["flight_status"].get<std::string>());
@@ -52,6 +69,7 @@ void print_flight_summary(const nlohmann::json& s) {
              o["flight_path_angle_deg"].get<double>(), o["inclination_deg"].get<double>(),
              num(o["perigee_altitude_m"].is_number() ? nlohmann::json(o["perigee_altitude_m"].get<double>() / 1e3) : o["perigee_altitude_m"]),
              num(o["apogee_altitude_m"].is_number() ? nlohmann::json(o["apogee_altitude_m"].get<double>() / 1e3) : o["apogee_altitude_m"]));
+  print_plane_change(s);
   print_engineering_checks(s);
 }
 
@@ -84,6 +102,7 @@ void print_optimization(const nlohmann::json& r) {
     if (!ip["latitude_deg"].is_null())
       fmt::print("  IIP of {:<10} {:8.3f} N {:8.3f} E at T+{:.0f} s\n", ip["object"].get<std::string>(),
                  ip["latitude_deg"].get<double>(), ip["longitude_deg"].get<double>(), ip["time_s"].get<double>());
+  print_plane_change(r);
   fmt::print("\n  decision variables ({} at a bound marked *)\n", "those");
   int states = 0;  // multiple shooting's segment start states: counted, not listed
   for (const auto& v : r["variables"]) {

@@ -11,6 +11,7 @@
 #include "liftoff/io/output_dir.hpp"
 #include "liftoff/io/provenance.hpp"
 #include "liftoff/outputs/flight_status.hpp"
+#include "liftoff/outputs/plane_change.hpp"
 
 namespace liftoff::io {
 namespace {
@@ -41,6 +42,19 @@ nlohmann::json state_json(const flight::StateRecord<double>& s, const Mission& m
           {"longitude_deg", f.longitude_rad / kDeg}, {"inertial_speed_m_s", f.inertial_speed_m_s},
           {"relative_speed_m_s", f.relative_speed_m_s}, {"flight_path_angle_deg", f.flight_path_angle_rad / kDeg},
           {"mass_kg", s.mass_kg}, {"iip", iip_json(f.iip)}};
+}
+
+// Where the orbit plane turned (outputs/plane_change.hpp, docs/result-json.md "plane_change").
+nlohmann::json plane_change_json(const flight::FlightResult<double>& fr, const Mission& m) {
+  const auto rep = outputs::plane_change_report(fr, m);
+  nlohmann::json phases = nlohmann::json::array();
+  for (const auto& p : rep.phases)
+    phases.push_back({{"name", p.phase}, {"plane_change_deg", p.plane_change_rad / kDeg},
+                      {"inclination_start_deg", p.inclination_start_rad / kDeg}, {"inclination_end_deg", p.inclination_end_rad / kDeg},
+                      {"out_of_plane_delta_v_m_s", p.out_of_plane_delta_v_m_s}, {"cost_m_s", p.cost_m_s}, {"cost_share", p.cost_share}});
+  return {{"launch_geocentric_latitude_deg", rep.launch_geocentric_latitude_rad / kDeg}, {"needed_deg", rep.needed_rad / kDeg},
+          {"cost_m_s", rep.cost_m_s}, {"textbook_apogee_delta_v_m_s", finite_or_null(rep.textbook_apogee_delta_v_m_s)},
+          {"phases", phases}};
 }
 
 }  // namespace
@@ -106,6 +120,7 @@ nlohmann::json flight_json(const flight::FlightResult<double>& fr, const Mission
                            {"duration_s", p.duration_s}, {"ideal_delta_v_m_s", p.ideal_delta_v_m_s},
                            {"pitch_end_deg", p.pitch_end_rad / kDeg},
                            {"yaw_end_deg", p.yaw_defined ? nlohmann::json(p.yaw_end_rad / kDeg) : nlohmann::json(nullptr)}});
+  j["plane_change"] = plane_change_json(fr, m);
   j["events"] = nlohmann::json::array();
   j["impact_points"] = nlohmann::json::array();
   for (const auto& e : fr.events) {

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "liftoff/design/initial_guess.hpp"
+#include "liftoff/design/plane_change_reach.hpp"
 #include "liftoff/design/phrasing.hpp"
 #include "liftoff/io/auto_sequence.hpp"
 #include "liftoff/io/engine_keys.hpp"
@@ -446,13 +447,8 @@ void parse_orbit(const YamlReader& rd, const YAML::Node& n, design::OrbitTarget&
     rd.fail(n["semi_major_axis_km"], path + ".semi_major_axis_km", "lies below 80 km above the Earth's equatorial radius");
   if (o.inclination_rad && (*o.inclination_rad < 0.0 || *o.inclination_rad > constants::pi))
     rd.fail(n["inclination_deg"], path + ".inclination_deg", "must lie in [0, 180]");
-  // The orbit plane passes through the Earth's centre: what limits it is the geocentric latitude.
-  const double one_f2 = (1.0 - m.earth.flattening) * (1.0 - m.earth.flattening);
-  const double geocentric_lat = std::atan2(one_f2 * std::sin(m.launch_site.latitude_rad), std::cos(m.launch_site.latitude_rad));
-  if (o.inclination_rad && std::abs(std::cos(*o.inclination_rad)) > std::cos(geocentric_lat) + 1e-12)
-    rd.fail(n["inclination_deg"], path + ".inclination_deg",
-            fmt::format("cannot be reached directly from geocentric latitude {:.2f} deg (geodetic {:.2f} deg; needs |cos i| <= cos(latitude))",
-                        geocentric_lat / kDeg, m.launch_site.latitude_rad / kDeg));
+  // An inclination outside [latitude, 180 deg - latitude] needs a plane change (a dog-leg, a later
+  // burn): refused only when the stages cannot pay for it (parse_optimize, design/plane_change_reach.hpp).
   if (o.eccentricity && (*o.eccentricity < 0.0 || *o.eccentricity >= 1.0))
     rd.fail(n["eccentricity"], path + ".eccentricity", "must lie in [0, 1)");
   if (o.flight_path_angle_rad && std::abs(*o.flight_path_angle_rad) > constants::pi / 2)
@@ -530,7 +526,11 @@ void parse_optimize(const YamlReader& rd, const YAML::Node& n, MissionFile& m) {
       rd.fail(n["tolerance"], path + ".tolerance",
               fmt::format("must lie in [{}, {}] (finer than double precision can honour is refused)", limits::min_tolerance, limits::max_tolerance));
   }
-  if (rd.has(n, "target_orbit")) parse_orbit(rd, n["target_orbit"], p.orbit, m);
+  if (rd.has(n, "target_orbit")) {
+    parse_orbit(rd, n["target_orbit"], p.orbit, m);
+    if (const std::string why = design::unreachable_inclination(m); !why.empty())
+      rd.fail(n["target_orbit"]["inclination_deg"], path + ".target_orbit.inclination_deg", why);
+  }
   if (rd.has(n, "max_dynamic_pressure_kPa")) p.max_dynamic_pressure_Pa = rd.positive(n, path, "max_dynamic_pressure_kPa") * 1e3;
   if (rd.has(n, "max_q_alpha_kPa_deg")) p.max_q_alpha_Pa_rad = rd.positive(n, path, "max_q_alpha_kPa_deg") * 1e3 * kDeg;
   if (rd.has(n, "max_axial_acceleration_g")) p.max_axial_acceleration_m_s2 = rd.positive(n, path, "max_axial_acceleration_g") * constants::g0_m_s2;
