@@ -1,15 +1,16 @@
-# Geostationary transfer from Cape Canaveral at 27.0 deg: an inclination below the site's latitude
-# (geocentric 28.42 deg at SLC-41), reached by yaw steering: issue 31.
+# Geostationary transfer from Cape Canaveral at 28.5 deg (issue 31). The pad (SLC-41, geodetic 28.583 N,
+# geocentric 28.42 deg) reaches inclinations of 28.42 deg and more directly; 28.5 deg is reached
+# directly (inertial azimuth 87.8 deg). The same orbit at 27.0 deg, below the latitude:
+# cases/gto-dogleg.yaml; the price of the 1.5 deg: docs/validation.md, "Plane changes".
 # The vehicle is cases/launchers/atlas-v-401-max-payload.yaml (Atlas V 401: RD-180 core and a
-# restartable single-engine Centaur; sources there). The Centaur burns twice, as on Atlas GTO
-# missions: to a parking orbit, a coast, and a second burn to the transfer orbit. Where the
-# 1.4 deg of plane change are spent (the ascent's yaw, the first or the second Centaur burn) is
-# the optimizer's choice: every steered phase has yaw nodes; result.json "plane_change" and the
-# terminal report each phase's share (docs/result-json.md).
-# Target: 185 x 35,786 km (altitudes above the equatorial radius), 27.0 deg; argument of perigee,
-# RAAN and the true anomaly at the end are free.
-# The same orbit at 28.5 deg (directly reachable, azimuth 87.8 deg): cases/gto-dogleg-28p5.yaml.
-# Steering: {nodes: n} only; the first guess is the program's (docs/first-guess.md, "Plane changes").
+# single-engine Centaur; sources there). The Centaur burns once, into the transfer orbit near its
+# perigee (as Ariane 5 and the auto sequence fly GTO, docs/mission-file.md); a parking orbit, coast
+# and second burn (as Atlas flies GTO) is not this case: its first guess does not fly yet
+# (docs/first-guess.md, "Plane changes").
+# Target: 185 x 35,786 km (altitudes above the equatorial radius) at 28.5 deg; argument of perigee,
+# RAAN and the true anomaly at insertion free.
+# Steering: {nodes: n} only; the first guess is the program's (docs/first-guess.md).
+# yaml-language-server: $schema=../schema/mission.schema.json
 name: Atlas V 401-like, SLC-41, 185 x 35786 km at 28.5 deg (maximum payload)
 
 launch_site: {latitude_deg: 28.583, longitude_deg: -80.583, altitude_m: 0}

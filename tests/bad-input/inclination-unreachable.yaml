@@ -1,4 +1,5 @@
-# expect: optimize.target_orbit.inclination_deg: cannot be reached directly from geocentric latitude 34.22
+# expect: optimize.target_orbit.inclination_deg: cannot be reached from geocentric latitude 34.22 deg with these stages
+# A retrograde 170 deg orbit from Naro (directly reachable: up to 145.8 deg) with two heavy stages (issue 31).
 name: KSLV-II Case I (gravity turn), simultaneous design
 
 launch_site: {latitude_deg: 34.4, longitude_deg: 127.5, altitude_m: 140}   # Naro Space Center
@@ -11,7 +12,7 @@ vehicle:
       exhaust_velocity_m_s: 2923
       mass_flow_kg_s: 1017
       nozzle_exit_area_m2: 3.6
-      structural_mass_kg: 14900
+      structural_mass_kg: 30000
       propellant_mass_kg: 128200
       reference_area_m2: 9.6          # 3.5 m diameter
       drag:                           # M-V launcher shape mapped onto the paper's "0.35 - 1.1" (our assumption)
@@ -22,21 +23,13 @@ vehicle:
       exhaust_velocity_m_s: 3093
       mass_flow_kg_s: 240
       nozzle_exit_area_m2: 0.9
-      structural_mass_kg: 5300
+      structural_mass_kg: 10000
       propellant_mass_kg: 36600
       reference_area_m2: 5.3          # 2.6 m diameter
       drag:
         mach: [0, 0.2, 0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0]
         cd:   [0.28, 0.28, 0.28, 0.29, 0.35, 0.64, 0.67, 0.69, 0.66, 0.62, 0.58, 0.55, 0.48, 0.42, 0.38, 0.355, 0.33]
         scale_to: [0.35, 1.1]
-    - name: stage3
-      exhaust_velocity_m_s: 3188
-      mass_flow_kg_s: 21.5
-      nozzle_exit_area_m2: 0.2
-      structural_mass_kg: 1800
-      propellant_mass_kg: 10800
-      reference_area_m2: 5.3
-      drag_coefficient: 0.0           # flies above the atmosphere (Table 2: "-")
 
 flight:
   - phase: vertical rise
@@ -60,15 +53,10 @@ flight:
   - phase: stage-2 burn
     burn: [stage2]
     until: burnout
-    steering: {nodes: 2}
-    events: [separate stage2]
-  - phase: stage-3 burn
-    burn: [stage3]
-    until: burnout
     steering: {nodes: 3}
 
 optimize:
   objective: min_liftoff_mass
-  size: [stage1, stage2, stage3]
+  size: [stage1, stage2]
   launch_direction: south
-  target_orbit: {altitude_km: 300, flight_path_angle_deg: 0, circular: true, inclination_deg: 20}
+  target_orbit: {altitude_km: 300, flight_path_angle_deg: 0, circular: true, inclination_deg: 170}

@@ -7,8 +7,8 @@
 // their size and payload) is below the insertion speed less the site's rotation along the best
 // azimuth plus the cheapest textbook impulsive plane change of di, with no loss counted:
 //   combined with the insertion at perigee, from a circular orbit at the perigee altitude,
-//     sqrt(v_c^2 + v_p^2 - 2 v_c v_p cos di) - (v_p - v_c)  (Vallado, eq. 6-24),
-//   alone at the target's apogee, 2 v_a sin(di / 2)  (Vallado, eq. 6-21; Curtis, eq. 6.15),
+//     sqrt(v_c^2 + v_p^2 - 2 v_c v_p cos di) - (v_p - v_c)  (the combined manoeuvre: law of cosines),
+//   alone at the target's apogee, 2 v_a sin(di / 2)  (Vallado, Fundamentals of Astrodynamics; Curtis, Orbital Mechanics),
 //   by way of an escape orbit and back (the plane turned for nothing far away), 2 (v_esc,a - v_a).
 // docs/mission-file.md ("target_orbit") and docs/first-guess.md ("Coasts and plane changes").
 #include <optional>

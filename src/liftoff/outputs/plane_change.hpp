@@ -33,7 +33,7 @@ struct PlaneChangeReport {
   double needed_rad = 0.0;
   double cost_m_s = 0.0;                    // the sum over the phases
   // Textbook impulsive plane change of needed_rad at the final orbit's apogee, 2 v_a sin(di / 2)
-  // (Vallado, Fundamentals of Astrodynamics, eq. 6-21; Curtis, Orbital Mechanics, eq. 6.15); null
+  // (Vallado, Fundamentals of Astrodynamics, inclination-only change; Curtis, Orbital Mechanics, plane change); null
   // (NaN) for an orbit with no apogee.
   double textbook_apogee_delta_v_m_s = 0.0;
 };
