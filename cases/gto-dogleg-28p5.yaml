@@ -1,15 +1,7 @@
-# Geostationary transfer from Cape Canaveral at 28.5 deg (issue 31). The pad (SLC-41, geodetic 28.583 N,
-# geocentric 28.42 deg) reaches inclinations of 28.42 deg and more directly; 28.5 deg is reached
-# directly (inertial azimuth 87.8 deg). The same orbit at 27.0 deg, below the latitude:
-# cases/gto-dogleg.yaml; the price of the 1.5 deg: docs/validation.md, "Plane changes".
-# The vehicle is cases/launchers/atlas-v-401-max-payload.yaml (Atlas V 401: RD-180 core and a
-# single-engine Centaur; sources there). The Centaur burns once, into the transfer orbit near its
-# perigee (as Ariane 5 and the auto sequence fly GTO, docs/mission-file.md); a parking orbit, coast
-# and second burn (as Atlas flies GTO) is not this case: its first guess does not fly yet
-# (docs/first-guess.md, "Plane changes").
-# Target: 185 x 35,786 km (altitudes above the equatorial radius) at 28.5 deg; argument of perigee,
-# RAAN and the true anomaly at insertion free.
-# Steering: {nodes: n} only; the first guess is the program's (docs/first-guess.md).
+# cases/gto-dogleg.yaml at 28.5 deg (issue 31): the same vehicle, flight and orbit, the inclination
+# one the pad reaches directly (28.5 deg >= its geocentric latitude 28.42 deg; inertial azimuth
+# 87.8 deg). The payload difference to the 27.0 deg file is the price of the 1.5 deg of plane
+# change (docs/validation.md, "Plane changes").
 # yaml-language-server: $schema=../schema/mission.schema.json
 name: Atlas V 401-like, SLC-41, 185 x 35786 km at 28.5 deg (maximum payload)
 
@@ -55,11 +47,18 @@ flight:
     duration_s: 60
     steering: {nodes: 2}
     events: [jettison fairing]
-  - phase: centaur burn
+  - phase: centaur burn to parking orbit
+    burn: [centaur]
+    free_duration_s: 500
+    steering: {nodes: 2}
+  - phase: coast
+    free_duration_s: 600
+    steering: {nodes: 1}
+  - phase: centaur transfer burn
     burn: [centaur]
     until: burnout
-    steering: {nodes: 3}
+    steering: {nodes: 2}
 
 optimize:
   objective: max_payload
-  target_orbit: {perigee_altitude_km: 185, apogee_altitude_km: 35786, inclination_deg: 28.5}
+  target_orbit: {perigee_altitude_km: 185, apogee_altitude_km: 35786, argument_of_perigee_deg: 180, inclination_deg: 28.5}

@@ -1,16 +1,18 @@
-# Geostationary transfer from Cape Canaveral at 27.0 deg (issue 31). The pad (SLC-41, geodetic 28.583 N,
-# geocentric 28.42 deg) reaches inclinations of 28.42 deg and more directly; 27.0 deg needs a plane
-# change of 1.42 deg, flown by yaw steering (a dog-leg): every steered phase has yaw nodes and the
-# optimizer spreads the turn over them; result.json "plane_change" and the terminal give each
-# phase's share (docs/result-json.md). The same orbit at 28.5 deg: cases/gto-dogleg-28p5.yaml.
-# The vehicle is cases/launchers/atlas-v-401-max-payload.yaml (Atlas V 401: RD-180 core and a
-# single-engine Centaur; sources there). The Centaur burns once, into the transfer orbit near its
-# perigee (as Ariane 5 and the auto sequence fly GTO, docs/mission-file.md); a parking orbit, coast
-# and second burn (as Atlas flies GTO) is not this case: its first guess does not fly yet
-# (docs/first-guess.md, "Plane changes").
-# Target: 185 x 35,786 km (altitudes above the equatorial radius) at 27.0 deg; argument of perigee,
-# RAAN and the true anomaly at insertion free.
-# Steering: {nodes: n} only; the first guess is the program's (docs/first-guess.md).
+# Geostationary transfer from Cape Canaveral at 27.0 deg (issue 31): an inclination 1.42 deg below
+# the pad's geocentric latitude (SLC-41, geodetic 28.583 N, geocentric 28.42 deg), reached by yaw
+# steering. The vehicle is cases/launchers/atlas-v-401-max-payload.yaml (Atlas V 401: RD-180 core
+# and a restartable single-engine Centaur; sources there). The Centaur burns twice, as on Atlas V
+# GTO missions: to a parking orbit, a coast, and a second burn into the transfer orbit. Every
+# steered phase has yaw nodes: where the plane turns (the ascent, the parking burn, the transfer
+# burn) and where the transfer burn happens (the coast's free duration) are the optimizer's choice;
+# result.json "plane_change" and the terminal give each phase's share (docs/result-json.md).
+# Target: 185 x 35,786 km (altitudes above the equatorial radius) at 27.0 deg, argument of perigee
+# 180 deg (perigee at the descending node, apogee on the equator at the ascending node, where a
+# GEO insertion burn would go); RAAN and the true anomaly at the end free.
+# The same orbit at 28.5 deg: cases/gto-dogleg-28p5.yaml; the price of the 1.5 deg: docs/validation.md,
+# "Plane changes". The coast's 600 s and the payload are the file's first guesses.
+# Steering: {nodes: n} only; the first guess is the program's (docs/first-guess.md, "Parking orbit,
+# coast and second burn").
 # yaml-language-server: $schema=../schema/mission.schema.json
 name: Atlas V 401-like, SLC-41, 185 x 35786 km at 27.0 deg (maximum payload)
 
@@ -56,11 +58,18 @@ flight:
     duration_s: 60
     steering: {nodes: 2}
     events: [jettison fairing]
-  - phase: centaur burn
+  - phase: centaur burn to parking orbit
+    burn: [centaur]
+    free_duration_s: 500
+    steering: {nodes: 2}
+  - phase: coast
+    free_duration_s: 600
+    steering: {nodes: 1}
+  - phase: centaur transfer burn
     burn: [centaur]
     until: burnout
-    steering: {nodes: 3}
+    steering: {nodes: 2}
 
 optimize:
   objective: max_payload
-  target_orbit: {perigee_altitude_km: 185, apogee_altitude_km: 35786, inclination_deg: 27.0}
+  target_orbit: {perigee_altitude_km: 185, apogee_altitude_km: 35786, argument_of_perigee_deg: 180, inclination_deg: 27.0}

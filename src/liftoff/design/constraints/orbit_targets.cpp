@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "liftoff/design/coasts.hpp"
 #include "liftoff/design/constraints/family.hpp"
 #include "liftoff/earth/frames.hpp"
 
@@ -32,7 +34,7 @@ T energy(const Vec3<T>& r, const Vec3<T>& v, double gm) {
 
 enum Quantity {
   altitude, flight_path_angle, inertial_speed, circular_speed, inclination, semi_major_axis, eccentricity,
-  raan, argument_of_perigee, perigee_altitude, apogee_altitude
+  raan, argument_of_perigee, perigee_altitude, apogee_altitude, coast_perigee_altitude
 };
 
 class OrbitTargets final : public FamilyOf<OrbitTargets> {
@@ -63,6 +65,29 @@ class OrbitTargets final : public FamilyOf<OrbitTargets> {
     if (o.argument_of_perigee_rad) eq(argument_of_perigee, *o.argument_of_perigee_rad, kDeg, "orbit argument of perigee [rad]");
     if (o.perigee_altitude_m) eq(perigee_altitude, *o.perigee_altitude_m, 1e3, "orbit perigee altitude [m]");
     if (o.apogee_altitude_m) eq(apogee_altitude, *o.apogee_altitude_m, 1e3, "orbit apogee altitude [m]");
+    declare_coasts(ctx, rows);
+  }
+
+  // A restart coast starts on an orbit that clears the atmosphere (design/coasts.hpp): one row on
+  // the first sample of each such coast (its orbit is fixed there but for the drag).
+  void declare_coasts(const DeclareContext& ctx, std::vector<Constraint>& rows) const {
+    for (int p : restart_coasts(ctx.mission)) {
+      const auto& smp = ctx.first.samples;
+      const auto it = std::find_if(smp.begin(), smp.end(), [&](const auto& s) { return s.phase == p; });
+      if (it == smp.end()) continue;
+      Constraint c;
+      c.family = this;
+      c.kind = coast_perigee_altitude;
+      c.index = c.at = int(it - smp.begin());
+      c.component = p;
+      c.scale = 1e3;
+      c.lower = coast_perigee_floor(ctx.spec.orbit);
+      c.upper = std::numeric_limits<double>::infinity();
+      c.name = fmt::format("perigee altitude at the start of {} [m]", ctx.mission.phases[p].name);
+      c.group = "orbit";
+      c.reads = RowReads::sample;
+      rows.push_back(c);
+    }
   }
 
   template <class T>
@@ -82,6 +107,10 @@ class OrbitTargets final : public FamilyOf<OrbitTargets> {
       case raan: return ctx.elements().raan_rad;
       case argument_of_perigee: return ctx.elements().argument_of_perigee_rad;
       case perigee_altitude: return ctx.elements().perigee_radius_m - m.earth.equatorial_radius_m;
+      case coast_perigee_altitude: {
+        const auto& s = ctx.flight.samples.at(c.index);
+        return outputs::orbital_elements(s.r_eci, s.v_eci, m.earth.gm_m3_s2).perigee_radius_m - m.earth.equatorial_radius_m;
+      }
       case apogee_altitude:  // 1/r_a = (1 - e) / p, finite for any orbit with angular momentum
         return inverse_surrogate(T((1.0 - ctx.elements().eccentricity) / ctx.elements().semilatus_rectum_m),
                                  c.lower + m.earth.equatorial_radius_m, m.earth.equatorial_radius_m);
@@ -89,9 +118,19 @@ class OrbitTargets final : public FamilyOf<OrbitTargets> {
     return T(0.0);
   }
 
+  // The coast's row on the dense re-flight: its first sample there (the samples differ).
+  double reflown_value(const Constraint& c, const ReflownContext& ctx) const override {
+    if (Quantity(c.kind) != coast_perigee_altitude) return ctx.dense_value;
+    const auto& smp = ctx.reflown.samples;
+    const auto it = std::find_if(smp.begin(), smp.end(), [&](const auto& s) { return s.phase == c.component; });
+    if (it == smp.end()) return -std::numeric_limits<double>::infinity();
+    return outputs::orbital_elements(it->r_eci, it->v_eci, ctx.mission.earth.gm_m3_s2).perigee_radius_m -
+           ctx.mission.earth.equatorial_radius_m;
+  }
+
   double tolerance(const Constraint& c, const OrbitTarget& o) const override {
     switch (Quantity(c.kind)) {
-      case altitude: case perigee_altitude: return o.altitude_tolerance_m;
+      case altitude: case perigee_altitude: case coast_perigee_altitude: return o.altitude_tolerance_m;
       // Far from the insertion point an orbit element amplifies the flight's integration error: a
       // GTO's apogee moves about 60 km per m/s at insertion, so the fixed-step flight's 0.05 m/s is
       // 3 km there (issue 23, random launchers). Met within 1e-4 of the radius (GTO apogee 4.2 km,
