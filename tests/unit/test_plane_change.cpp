@@ -11,6 +11,8 @@
 #include "liftoff/design/continuation.hpp"
 #include "liftoff/design/plane_change_reach.hpp"
 #include "liftoff/design/status.hpp"
+#include "liftoff/flight/flight_inputs.hpp"
+#include "liftoff/flight/simulate.hpp"
 #include "liftoff/io/mission_file.hpp"
 #include "liftoff/io/outcome_json.hpp"
 #include "liftoff/outputs/plane_change.hpp"
@@ -136,21 +138,23 @@ TEST(PlaneChange, LoaderRefusesOnlyWhatTheStagesCannotPay) {
   }
 }
 
-// The example: 185 x 35,786 km from the Cape at 27.0 and 28.5 deg, both optimal from the program's
-// guess; 27.0 deg carries less, and the price of its 1.5 deg is no more than the textbook plane
-// change at the transfer orbit's apogee, 2 v_a sin(0.75 deg) = 41.8 m/s: neither as the Centaur's
-// delta-v the payload difference is worth (rocket equation) nor as the steering cost flown.
+// The example: 185 x 35,786 km from the Cape at 27.0 and 28.5 deg (parking orbit, coast, transfer
+// burn), both optimal from the program's guess; 27.0 deg carries less, and the price of its 1.5 deg
+// is no more than the textbook plane change at the transfer orbit's apogee, 2 v_a sin(0.75 deg) =
+// 41.8 m/s: neither as the Centaur's delta-v the payload difference is worth (rocket equation) nor
+// as the steering cost flown. The plane turns in both Centaur burns, most in the transfer burn.
 TEST(PlaneChange, GtoAt27DegreesCostsLessThanTheTextbookApogeeChange) {
   const Solved at285 = solve(io::load_mission(source("cases/gto-dogleg-28p5.yaml")));
   const Solved at27 = solve(io::load_mission(source("cases/gto-dogleg.yaml")));
   ASSERT_EQ(at285.status, "optimal");
   ASSERT_EQ(at27.status, "optimal");
   EXPECT_NEAR(at27.result["final_orbit"]["inclination_deg"].get<double>(), 27.0, 1e-3);
+  EXPECT_NEAR(at27.result["final_orbit"]["argument_of_perigee_deg"].get<double>(), 180.0, 1e-3);
   const double p285 = at285.result["payload_mass_kg"].get<double>(), p27 = at27.result["payload_mass_kg"].get<double>();
   EXPECT_LT(p27, p285);
   const double textbook = 2.0 * gto_apogee_speed() * std::sin(0.75 * kDeg);
   EXPECT_NEAR(textbook, 41.8, 0.1);
-  // The Centaur (v_ex = 450.5 s g0, 2,316 kg dry, 20,830 kg burnt) with either payload.
+  // The Centaur (v_ex = 450.5 s g0, 2,316 kg dry, 20,830 kg burnt in its two burns) with either payload.
   const double v_ex = 450.5 * constants::g0_m_s2, dry = 2316.0, prop = 20830.0;
   auto centaur_dv = [&](double p) { return v_ex * std::log((p + dry + prop) / (p + dry)); };
   const double equivalent = centaur_dv(p27) - centaur_dv(p285);
@@ -159,7 +163,53 @@ TEST(PlaneChange, GtoAt27DegreesCostsLessThanTheTextbookApogeeChange) {
   const auto& pc = at27.result["plane_change"];
   EXPECT_NEAR(pc["needed_deg"].get<double>(), 28.42 - 27.0, 0.01);
   EXPECT_LE(pc["cost_m_s"].get<double>(), textbook);
-  EXPECT_GT(pc["phases"].size(), 0u);
+  double parking = 0.0, transfer = 0.0;
+  for (const auto& ph : pc["phases"]) {
+    if (ph["name"] == "centaur burn to parking orbit") parking = ph["cost_share"].get<double>();
+    if (ph["name"] == "centaur transfer burn") transfer = ph["cost_share"].get<double>();
+  }
+  EXPECT_GT(parking, 0.05);
+  EXPECT_GT(transfer, 0.5);
+}
+
+// The first guess of a restart coast (design/coasts.hpp) flies a parking orbit: the guessed flight
+// completes, and the coast starts on an orbit whose perigee (osculating elements of the state)
+// lies near the target's 185 km (one law over the whole flight, the rule before, came down during the coast).
+TEST(PlaneChange, CoastGuessFliesAParkingOrbit) {
+  const io::MissionFile m = io::load_mission(source("cases/gto-dogleg.yaml"));
+  flight::SimulationOptions opts;
+  const auto f = flight::simulate(m, flight::nominal_inputs(m), opts);
+  ASSERT_TRUE(f.ok()) << f.message;
+  int coast = -1;
+  for (std::size_t p = 0; p < m.phases.size(); ++p)
+    if (m.phases[p].name == "coast") coast = int(p);
+  ASSERT_GE(coast, 0);
+  const auto& s = f.phases[coast].start;
+  const auto el = outputs::orbital_elements(s.r_eci, s.v_eci, m.earth.gm_m3_s2);
+  EXPECT_NEAR(el.perigee_radius_m - m.earth.equatorial_radius_m, 185e3, 10e3);
+  EXPECT_LT(el.eccentricity, 0.01);
+}
+
+// The same orbits inserted directly by one Centaur burn (a dog-leg during the ascent alone): both
+// optimal, 27.0 deg below 28.5 deg, the payload difference below the textbook figure too.
+TEST(PlaneChange, GtoDirectAscentDogLeg) {
+  auto direct = [](std::string text) {
+    const std::string from = "  - phase: centaur burn to parking orbit", to = "optimize:";
+    text.replace(text.find(from), text.find(to) - text.find(from),
+                 "  - phase: centaur burn\n    burn: [centaur]\n    until: burnout\n    steering: {nodes: 3}\n\n");
+    const std::string w = "argument_of_perigee_deg: 180, ";
+    text.erase(text.find(w), w.size());
+    return text;
+  };
+  const Solved at285 = solve(io::parse_mission(direct(text_of("cases/gto-dogleg-28p5.yaml")), "gto-direct-28p5.yaml"));
+  const Solved at27 = solve(io::parse_mission(direct(text_of("cases/gto-dogleg.yaml")), "gto-direct-27.yaml"));
+  ASSERT_EQ(at285.status, "optimal");
+  ASSERT_EQ(at27.status, "optimal");
+  const double p285 = at285.result["payload_mass_kg"].get<double>(), p27 = at27.result["payload_mass_kg"].get<double>();
+  EXPECT_LT(p27, p285);
+  const double v_ex = 450.5 * constants::g0_m_s2, dry = 2316.0, prop = 20830.0;
+  const double equivalent = v_ex * (std::log((p27 + dry + prop) / (p27 + dry)) - std::log((p285 + dry + prop) / (p285 + dry)));
+  EXPECT_LE(equivalent, 2.0 * gto_apogee_speed() * std::sin(0.75 * kDeg));
 }
 
 // Naro to SSO, south, stage 2 kept east of the direct track: the dog-leg solves, meets the impact
