@@ -2,10 +2,12 @@
 // SLSQP on Case I, and the `hold` steering law.
 #include <gtest/gtest.h>
 
+#include "liftoff/design/plane_change_reach.hpp"
 #include "liftoff/flight/steering/registry.hpp"
 #include "liftoff/design/status.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -41,8 +43,15 @@ TEST(LoaderAccepts, InclinationReachableFromTheGeocentricLatitude) {
   std::string t = replaced(case_text("kslv2-case1.yaml"), "latitude_deg: 34.4", "latitude_deg: 28.56");
   t = replaced(t, "inclination_deg: 80", "inclination_deg: 28.5");
   EXPECT_NO_THROW(io::parse_mission(t, "cape.yaml"));
-  // 28.3 deg is not (below the geocentric latitude).
-  EXPECT_THROW(io::parse_mission(replaced(t, "inclination_deg: 28.5", "inclination_deg: 28.3"), "cape.yaml"), io::InputError);
+  // 28.3 deg is below the geocentric latitude: since issue 31 accepted as a plane change of
+  // 28.40 - 28.3 deg, which the stages can pay (refusals: tests/unit/test_plane_change.cpp).
+  io::MissionFile m;
+  ASSERT_NO_THROW(m = io::parse_mission(replaced(t, "inclination_deg: 28.5", "inclination_deg: 28.3"), "cape.yaml"));
+  const auto b = design::plane_change_budget(m);
+  ASSERT_TRUE(b.has_value());
+  const double one_f2 = (1.0 - m.earth.flattening) * (1.0 - m.earth.flattening);  // tan(gc) = (1 - f)^2 tan(gd)
+  const double geocentric = std::atan(one_f2 * std::tan(28.56 * constants::deg));
+  EXPECT_NEAR(b->plane_change_rad, geocentric - 28.3 * constants::deg, 1e-9);
 }
 
 // A longitude box across the antimeridian is kept as min > max (the evaluator wraps).
