@@ -3,7 +3,7 @@
 # of another mission file (SHA-256), a failed solve, a result whose re-flight misses the target orbit,
 # --out equal to or holding the result folder, sample counts out of range: exit 2 with the reason,
 # nothing written, the result folder intact. A genuine result still runs (exit 0). SIGINT stops the
-# threads: exit 130, a message, nothing written.
+# threads: exit 130, a message, the finished flights kept, and the same command resumes them.
 # Usage: bash tests/cli/dispersion_inputs.sh LIFTOFF_BINARY SOURCE_DIR
 set -u
 bin=${1:?usage: dispersion_inputs.sh LIFTOFF_BINARY SOURCE_DIR}
@@ -74,18 +74,41 @@ check "--samples 2000000" "--samples" o7 -- dispersion R --mission "$case1" --sa
 sed 's/^dispersions:.*//' "$case1" > sig.yaml && printf 'dispersions:\n  mass_flow_percent: {sigma: 1e300}\n' >> sig.yaml
 check "sigma: 1e300" "sig.yaml:|dispersions.mass_flow_percent.sigma|outside" o8 -- dispersion R --mission sig.yaml --out o8
 
-# SIGINT during the Monte Carlo: the threads stop, nothing is written, exit 130 with a message.
-"$bin" dispersion R --mission "$case1" --samples 200000 --threads 2 --no-land --out big >big.out 2>big.err &
+# SIGINT during the Monte Carlo: the threads stop after their flights, the finished flights are kept
+# in --out (dispersion.partial.json, flown_samples.csv; exit 130, a message, no temporary folder), and
+# the same command run again flies only the rest: its output is byte for byte that of one uninterrupted
+# run (here with another thread count). A state of other inputs, or an edited one, is refused.
+args=(R --mission "$case1" --samples 4000 --seed 7 --no-land)
+"$bin" dispersion "${args[@]}" --threads 2 --out whole >whole.out 2>whole.err || bad "the uninterrupted run: $(head -1 whole.err)"
+"$bin" dispersion "${args[@]}" --threads 2 --out big >big.out 2>big.err &
 pid=$!
-for _ in $(seq 1 100); do grep -q "re-flight\|dispersed" big.out 2>/dev/null && break; sleep 0.1; done
-sleep 1
+for _ in $(seq 1 200); do grep -q "flights to fly" big.out 2>/dev/null && break; sleep 0.05; done
+sleep 0.5
 kill -INT $pid
 start=$SECONDS
 rc=0
 wait $pid || rc=$?
-if [[ $rc -eq 130 && ! -e big ]] && grep -q "interrupted" big.err && (( SECONDS - start <= 5 )) && ! ls -a | grep -q '^\.big\.tmp-'; then
-  ok "SIGINT: exit 130, 'interrupted', nothing written ($((SECONDS - start)) s)"
-else bad "SIGINT: exit $rc, big exists: $([[ -e big ]] && echo yes || echo no), $(head -1 big.err)"; fi
+kept=$(($(wc -l < big/flown_samples.csv 2>/dev/null || echo 1) - 1))
+if [[ $rc -eq 130 ]] && grep -q "interrupted" big.err && (( SECONDS - start <= 5 )) && ! ls -a | grep -q '^\.big\.tmp-'; then
+  ok "SIGINT: exit 130, 'interrupted', no temporary folder ($((SECONDS - start)) s)"
+else bad "SIGINT: exit $rc, $(head -1 big.err)"; fi
+if grep -q '"complete": false' big/dispersion.partial.json 2>/dev/null && (( kept > 0 && kept < 4000 )) && [[ ! -e big/dispersion.json ]]; then
+  ok "the $kept finished flights are kept, no dispersion.json"
+else bad "after SIGINT: $kept flights kept, $(ls big 2>/dev/null | tr '\n' ' ')"; fi
+cp -r big big.other && cp -r big big.edited
+sed -i '3s/^[0-9]*,/x,/' big.edited/flown_samples.csv
+rc=0
+"$bin" dispersion "${args[@]}" --threads 1 --out big >resume.out 2>resume.err || rc=$?
+if [[ $rc -eq 0 ]] && grep -q "resuming: $kept of 4000 flights already flown" resume.out && grep -q "$((4000 - kept)) flights to fly" resume.out; then
+  ok "the rerun flies only the $((4000 - kept)) missing flights"
+else bad "rerun: exit $rc, $(head -2 resume.out | tr '\n' ' ') $(head -1 resume.err)"; fi
+if cmp -s big/dispersion.json whole/dispersion.json && cmp -s big/impacts.csv whole/impacts.csv && [[ ! -e big/flown_samples.csv ]]; then
+  ok "resumed output byte-identical to the uninterrupted run's"
+else bad "resumed output differs from the uninterrupted run's"; fi
+check "resuming with another seed" "an interrupted dispersion of other inputs" "" -- dispersion R --mission "$case1" --samples 4000 --seed 8 --no-land --out big.other
+[[ -e big.other/dispersion.json ]] && bad "the refused resume wrote dispersion.json"
+check "an edited state file" "big.edited/flown_samples.csv:3:|not a row of" "" -- dispersion "${args[@]}" --out big.edited
+[[ -e big.edited/dispersion.json ]] && bad "the refused state wrote dispersion.json"
 
 echo "$pass passed, $fail failed"
 if [[ $fail -ne 0 ]]; then printf '  %s\n' "${failures[@]}"; exit 1; fi

@@ -2,7 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
 #include "liftoff/earth/constants.hpp"
+#include "liftoff/io/yaml_reader.hpp"
 
 namespace liftoff::io {
 namespace {
@@ -116,6 +122,88 @@ std::string impacts_csv(const safety::DispersionResult& r, const MissionFile& m,
                          s.time_s, in_zone, on_land);
     }
   return out;
+}
+
+nlohmann::json dispersion_state_json(const safety::DispersionResult& r, const std::string& inputs_sha256,
+                                     const safety::DispersionOptions& o) {
+  return {{"complete", false},
+          {"inputs_sha256", inputs_sha256},
+          {"samples", o.samples},
+          {"seed", o.seed},
+          {"flights_done", r.completed_flights},
+          {"note", "an interrupted liftoff dispersion: the same command run again flies only the missing samples"}};
+}
+
+std::string flown_samples_csv(const safety::DispersionResult& r) {
+  std::string out = "sample,failed";
+  for (const auto& ob : r.objects) out += fmt::format(",{0}_impacts,{0}_latitude_deg,{0}_longitude_deg,{0}_time_s", ob.object);
+  out += "\n";
+  for (std::size_t i = 0; i < r.flown.size(); ++i) {
+    if (!r.flown[i]) continue;
+    out += fmt::format("{},{}", i, r.failed[i] ? 1 : 0);
+    for (const auto& ob : r.objects) {
+      const auto& s = ob.samples[i];
+      out += fmt::format(",{},{:.17g},{:.17g},{:.17g}", s.impacts ? 1 : 0, s.latitude_deg, s.longitude_deg, s.time_s);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+namespace {
+
+// The comma-separated fields of one line, each a finite number; false when one is not.
+bool numbers_of(const std::string& line, std::vector<double>& values) {
+  values.clear();
+  const char* p = line.data();
+  const char* end = p + line.size();
+  while (p <= end) {
+    const char* comma = std::find(p, end, ',');
+    double v = 0.0;
+    const auto [ptr, ec] = std::from_chars(p, comma, v);
+    if (ec != std::errc() || ptr != comma || !std::isfinite(v)) return false;
+    values.push_back(v);
+    p = comma + 1;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<safety::FlownSample> flown_samples_from_csv(const std::string& text, const std::string& file, int samples,
+                                                        const std::vector<std::string>& objects) {
+  std::vector<safety::FlownSample> flown(samples);
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  std::string header = "sample,failed";
+  for (const auto& o : objects) header += fmt::format(",{0}_impacts,{0}_latitude_deg,{0}_longitude_deg,{0}_time_s", o);
+  if (line != header)
+    throw InputError(fmt::format("{}:1: not the header of this mission's objects ({}); remove the folder to fly the "
+                                 "dispersion again", file, header));
+  const std::size_t columns = 2 + 4 * objects.size();
+  std::vector<double> v;
+  for (int number = 2; std::getline(in, line); ++number) {
+    const auto bad = [&](const std::string& why) {
+      return InputError(fmt::format("{}:{}: {}; remove the folder to fly the dispersion again", file, number, why));
+    };
+    if (!numbers_of(line, v) || v.size() != columns) throw bad(fmt::format("not a row of {} numbers", columns));
+    const double index = v[0];
+    if (index < 0 || index >= samples || index != std::floor(index)) throw bad(fmt::format("sample {} out of 0..{}", index, samples - 1));
+    auto& f = flown[static_cast<std::size_t>(index)];
+    if (f.flown) throw bad(fmt::format("sample {} twice", index));
+    f.flown = true;
+    f.failed = v[1] != 0.0;
+    for (std::size_t k = 0; k < objects.size(); ++k) {
+      safety::ImpactSample s;
+      s.impacts = v[2 + 4 * k] != 0.0;
+      s.latitude_deg = v[3 + 4 * k];
+      s.longitude_deg = v[4 + 4 * k];
+      s.time_s = v[5 + 4 * k];
+      f.impacts.push_back(s);
+    }
+  }
+  return flown;
 }
 
 }  // namespace liftoff::io

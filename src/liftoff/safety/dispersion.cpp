@@ -131,6 +131,49 @@ std::vector<ImpactSample> fly(Worker& w, const Mission& base, const DispersionSp
   return out;
 }
 
+// The dispersed flights, on opt.threads threads; a flight opt.resumed holds is taken as it is.
+// Stops after the flights under way when opt.stop is set.
+void fly_samples(DispersionResult& res, const Mission& m, const DispersionSpec& spec, const flight::FlightInputs<double>& nominal,
+                 std::size_t events, const std::vector<bool>& numerical, const DispersionOptions& opt) {
+  res.flown.assign(opt.samples, 0);
+  res.failed.assign(opt.samples, 0);
+  const bool resuming = opt.resumed.size() == static_cast<std::size_t>(opt.samples);
+  int to_fly = 0;
+  for (int i = 0; i < opt.samples; ++i) {
+    if (!resuming || !opt.resumed[i].flown) {
+      ++to_fly;
+      continue;
+    }
+    res.flown[i] = 1;
+    res.failed[i] = opt.resumed[i].failed;
+    for (std::size_t k = 0; k < events; ++k) res.objects[k].samples[i] = opt.resumed[i].impacts.at(k);
+    ++res.resumed_flights;
+  }
+  int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::max(1, std::min(threads, std::max(1, to_fly)));
+  std::atomic<int> next{0};
+  auto work = [&]() {
+    Worker w{m, atmosphere::make_atmosphere(m.atmosphere_settings)};
+    for (int i = next++; i < opt.samples && !(opt.stop && opt.stop->load()); i = next++) {
+      if (res.flown[i]) continue;
+      const Draw d = draw_sample(spec, opt.seed, static_cast<std::uint64_t>(i), m.vehicle.elements.size(), events);
+      bool f = false;
+      const auto imp = fly(w, m, spec, nominal, &d, events, numerical, f);
+      res.failed[i] = f;
+      for (std::size_t k = 0; k < events; ++k) res.objects[k].samples[i] = imp[k];
+      res.flown[i] = 1;  // each sample is written by one thread only; read after the joins
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  for (int i = 0; i < opt.samples; ++i) {
+    res.failed_flights += res.failed[i];
+    res.completed_flights += res.flown[i];
+  }
+}
+
 }  // namespace
 
 Draw draw_sample(const DispersionSpec& s, std::uint64_t seed, std::uint64_t index, std::size_t elements,
@@ -263,28 +306,8 @@ DispersionResult run_dispersion(const Mission& m, const SafetySpec& safety, cons
     const auto nom = fly(w, m, spec, nominal, nullptr, events, numerical, failed);
     for (std::size_t k = 0; k < events; ++k) res.objects[k].nominal = nom[k];
   }
-  int threads = opt.threads > 0 ? opt.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min(threads, opt.samples));
-  std::atomic<int> next{0};
-  std::vector<char> failed(opt.samples, 0);
-  std::atomic<int> completed{0};
-  auto work = [&]() {
-    Worker w{m, atmosphere::make_atmosphere(m.atmosphere_settings)};
-    for (int i = next++; i < opt.samples && !(opt.stop && opt.stop->load()); i = next++, ++completed) {
-      const Draw d = draw_sample(spec, opt.seed, static_cast<std::uint64_t>(i), m.vehicle.elements.size(), events);
-      bool f = false;
-      const auto imp = fly(w, m, spec, nominal, &d, events, numerical, f);
-      failed[i] = f;
-      for (std::size_t k = 0; k < events; ++k) res.objects[k].samples[i] = imp[k];
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  for (char f : failed) res.failed_flights += f;
-  res.completed_flights = completed.load();
-  res.interrupted = opt.stop && opt.stop->load();
+  fly_samples(res, m, spec, nominal, events, numerical, opt);
+  res.interrupted = opt.stop && opt.stop->load() && res.completed_flights < opt.samples;
   if (res.interrupted) return res;
 
   const double R = m.earth.equatorial_radius_m;

@@ -61,6 +61,14 @@ struct ObjectDispersion {
   double probability_on_land = 0.0;       // of the impacting samples
 };
 
+// One dispersed flight's outcome as a resumed run takes it (sample i is a pure function of the seed
+// and i, so a flight kept from an interrupted run is the flight this run would fly).
+struct FlownSample {
+  bool flown = false;   // false: not flown yet
+  bool failed = false;  // the flight did not complete
+  std::vector<ImpactSample> impacts;  // per object, flight order (in_zone / on_land not set)
+};
+
 struct DispersionOptions {
   int samples = 1000;
   std::uint64_t seed = 1;
@@ -68,6 +76,8 @@ struct DispersionOptions {
   double ellipse_probability = 0.99;
   const Zone* land = nullptr;  // for the on-land probability (may be null: not checked)
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT): the workers stop after their flight
+  // Flights an interrupted run finished (empty, or one entry per sample): taken as they are, not flown.
+  std::vector<FlownSample> resumed;
 };
 
 struct DispersionResult {
@@ -75,7 +85,10 @@ struct DispersionResult {
   int failed_flights = 0;                 // flights that did not complete (hit the ground, ...)
   double wall_time_s = 0.0;
   bool interrupted = false;   // options.stop was set: the statistics are not computed
-  int completed_flights = 0;  // dispersed flights flown before the stop (all of them otherwise)
+  int completed_flights = 0;  // dispersed flights done before the stop, resumed ones included (all otherwise)
+  int resumed_flights = 0;    // of them, taken from options.resumed
+  std::vector<char> flown;    // per sample: 1 when done (flown here or resumed)
+  std::vector<char> failed;   // per sample: 1 when its flight did not complete
 };
 
 DispersionResult run_dispersion(const Mission& mission, const SafetySpec& safety, const flight::FlightInputs<double>& nominal,
