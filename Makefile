@@ -22,12 +22,14 @@ export CCACHE_SLOPPINESS := time_macros,include_file_mtime,include_file_ctime
 endif
 endif
 
-# Debian packages the build and the tests need (dpkg -s decides what is missing; procps: pgrep and ps in tests/cli/sweep_interrupt.sh).
+# Debian packages the build and the tests need (dpkg -s decides what is missing; procps: pgrep and ps in tests/cli/sweep_interrupt.sh;
+# pandas: to_dataframe(); nbclient/nbformat/ipykernel: the example notebook's test; chromium: the report page's test).
 PACKAGES := cmake g++ make pkg-config libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev \
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
   libbenchmark-dev libboost-dev pybind11-dev python3-pybind11 python3-dev python3-numpy \
   python3-matplotlib python3-pytest libssl-dev python3-jsonschema python3-setuptools python3-venv \
-  python3-pip python3-distributed python3-yaml gcovr ccache procps
+  python3-pip python3-distributed python3-yaml gcovr ccache procps \
+  python3-pandas python3-nbclient python3-nbformat python3-ipykernel chromium
 
 .PHONY: setup build run test bench sanitize fuzz coverage clean robustness
 
@@ -37,11 +39,22 @@ setup:
 	  echo "installing:$$missing"; \
 	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing; \
 	fi
-	@# Coastlines for the maps: Natural Earth as packaged by the npm package world-atlas
-	@# (optional: without it the maps draw without coastlines and say so).
-	@[ -f third_party_data/node_modules/world-atlas/land-50m.json ] || \
-	  (command -v npm >/dev/null && npm install --silent --no-audit --no-fund --prefix third_party_data world-atlas@2) || \
-	  echo "warning: world-atlas not installed; maps will have no coastlines"
+	@# From the npm registry into third_party_data/ (git-ignored; optional: without them the maps
+	@# draw without coastlines and say so, and liftoff report refuses with a clear message):
+	@#   world-atlas       Natural Earth land polygons (TopoJSON land-50m.json)
+	@#   topojson-client   its topo2geo, which converts them once to third_party_data/land-50m.geojson,
+	@#                     the one file the C++ core (keep_out: {land: true}) and the maps read
+	@#   plotly.js-basic-dist-min  the charts of report.html (inlined: the page needs no network)
+	@[ -f third_party_data/node_modules/world-atlas/land-50m.json ] && \
+	  [ -f third_party_data/node_modules/topojson-client/bin/topo2geo ] && \
+	  [ -f third_party_data/node_modules/plotly.js-basic-dist-min/plotly-basic.min.js ] || \
+	  (command -v npm >/dev/null && npm install --silent --no-audit --no-fund --prefix third_party_data \
+	    world-atlas@2 topojson-client@3 plotly.js-basic-dist-min@3) || \
+	  echo "warning: npm packages not installed; maps will have no coastlines and liftoff report will not run"
+	@[ -s third_party_data/land-50m.geojson ] || [ ! -f third_party_data/node_modules/topojson-client/bin/topo2geo ] || \
+	  (node third_party_data/node_modules/topojson-client/bin/topo2geo land=third_party_data/land-50m.geojson.tmp \
+	    < third_party_data/node_modules/world-atlas/land-50m.json && \
+	   mv third_party_data/land-50m.geojson.tmp third_party_data/land-50m.geojson)
 
 build: setup
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 $(LAUNCHER) $(CMAKE_ARGS) > /dev/null

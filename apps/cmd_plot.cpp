@@ -1,7 +1,7 @@
 // liftoff plot DIR [--out OUT] / liftoff kml DIR [--out FILE]: the pictures and the KML file of a
 // result directory, drawn by the Python package (python/liftoff/plot.py, kml.py) with Debian's
-// /usr/bin/python3. The package is found in $LIFTOFF_PYTHONPATH, else in the build tree next to
-// this program (<build>/apps/liftoff -> <build>/python). See docs/plots.md. The inputs are checked
+// /usr/bin/python3 ($LIFTOFF_PYTHON). The package is found in $LIFTOFF_PYTHONPATH, else next to this
+// program (build tree, cmake --install or pip: python_path below). See docs/plots.md. The inputs are checked
 // first (regular files within their limits, no NaN in a trajectory); the scripts write into a staging
 // folder beside the output, which is then renamed into place, never through a link (issue 24).
 #include <fmt/core.h>
@@ -30,15 +30,28 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kPython = "/usr/bin/python3";
+#ifndef LIFTOFF_INSTALL_PYTHONDIR
+#define LIFTOFF_INSTALL_PYTHONDIR "lib/python3/dist-packages"
+#endif
 
-// The folder holding the `liftoff` Python package.
+// The Python interpreter: $LIFTOFF_PYTHON (the pip-installed `liftoff` command sets it to the
+// venv's), else Debian's /usr/bin/python3.
+std::string python_exe() {
+  if (const char* env = std::getenv("LIFTOFF_PYTHON"); env && *env) return env;
+  return kPython;
+}
+
+// The folder holding the `liftoff` Python package: $LIFTOFF_PYTHONPATH, else relative to this
+// program: <build>/apps/liftoff -> <build>/python (build tree), <prefix>/bin/liftoff ->
+// <prefix>/LIFTOFF_INSTALL_PYTHONDIR (cmake --install), <site>/liftoff/bin/liftoff -> <site> (pip).
 std::string python_path() {
   if (const char* env = std::getenv("LIFTOFF_PYTHONPATH"); env && *env) return env;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    const fs::path candidate = exe.parent_path().parent_path() / "python";
-    if (fs::exists(candidate / "liftoff" / "__init__.py", ec)) return candidate.string();
+    const fs::path up = exe.parent_path().parent_path();
+    for (const fs::path& candidate : {up / "python", up / LIFTOFF_INSTALL_PYTHONDIR, up.parent_path()})
+      if (fs::exists(candidate / "liftoff" / "__init__.py", ec)) return candidate.string();
   }
   return {};
 }
@@ -50,11 +63,13 @@ int run_python_module(const std::string& module, const std::vector<std::string>&
   const std::string pp = python_path();
   if (pp.empty())
     throw std::runtime_error(
-        "cannot find the liftoff Python package (expected <build>/python next to this program); "
+        "cannot find the liftoff Python package (expected <build>/python, <prefix>/" LIFTOFF_INSTALL_PYTHONDIR
+        " or the pip package next to this program); "
         "set LIFTOFF_PYTHONPATH to the folder that contains liftoff/");
-  if (::access(kPython, X_OK) != 0)
-    throw std::runtime_error(fmt::format("{} not found: install python3-matplotlib (make setup)", kPython));
-  std::vector<std::string> argv_s = {kPython, "-m", module};
+  const std::string python = python_exe();
+  if (::access(python.c_str(), X_OK) != 0)
+    throw std::runtime_error(fmt::format("{} not found: install python3-matplotlib (make setup)", python));
+  std::vector<std::string> argv_s = {python, "-m", module};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& s : argv_s) argv.push_back(s.data());
@@ -68,8 +83,8 @@ int run_python_module(const std::string& module, const std::vector<std::string>&
   if (pid == 0) {
     ::setenv("PYTHONPATH", path_value.c_str(), 1);
     if (!std::getenv("MPLBACKEND")) ::setenv("MPLBACKEND", "Agg", 1);
-    ::execv(kPython, argv.data());
-    fmt::print(stderr, "error: cannot run {}: {}\n", kPython, std::strerror(errno));
+    ::execv(python.c_str(), argv.data());
+    fmt::print(stderr, "error: cannot run {}: {}\n", python, std::strerror(errno));
     ::_exit(127);
   }
   int status = 0;

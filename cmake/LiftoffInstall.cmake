@@ -53,6 +53,9 @@ foreach(t ${LIFTOFF_MODULE_TARGETS})
   endif()
 endforeach()
 string(STRIP "${LIFTOFF_PC_LIBS}" LIFTOFF_PC_LIBS)
+# Relocatable: prefix is the .pc file's folder back up to the prefix (${pcfiledir}/../..).
+file(RELATIVE_PATH LIFTOFF_PC_UP /P/${CMAKE_INSTALL_LIBDIR}/pkgconfig /P)
+string(REGEX REPLACE "/$" "" LIFTOFF_PC_UP "${LIFTOFF_PC_UP}")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/liftoff.pc.in ${PROJECT_BINARY_DIR}/cmake/liftoff.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/cmake/liftoff.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
@@ -69,27 +72,35 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/schema/ DESTINATION ${CMAKE_INSTALL_DATADIR}/liftoff/schema OPTIONAL)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/liftoff/cases)
 
-# The Python package (pure-Python files + the extension), importable with
-# PYTHONPATH=<prefix>/${LIFTOFF_INSTALL_PYTHONDIR}; `pip install .` is the other way (pyproject.toml).
+# The Python package (pure-Python files + the extensions) in FindPython's site-arch directory
+# (LIFTOFF_INSTALL_PYTHONDIR, set in python/CMakeLists.txt), with a _paths.py pointing at
+# share/liftoff; the installed program finds it relative to itself (apps/cmd_plot.cpp).
 if(TARGET _liftoff)
-  set(LIFTOFF_INSTALL_PYTHONDIR
-      ${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages
-      CACHE STRING "where cmake --install puts the Python package liftoff (relative to the prefix)")
-  install(TARGETS _liftoff LIBRARY DESTINATION ${LIFTOFF_INSTALL_PYTHONDIR}/liftoff)
+  install(TARGETS _liftoff _trade LIBRARY DESTINATION ${LIFTOFF_INSTALL_PYTHONDIR}/liftoff)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/liftoff/ DESTINATION ${LIFTOFF_INSTALL_PYTHONDIR}/liftoff
-    FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
-  install(FILES ${PROJECT_BINARY_DIR}/python/liftoff/_paths.py DESTINATION ${LIFTOFF_INSTALL_PYTHONDIR}/liftoff)
+    FILES_MATCHING PATTERN "*.py" PATTERN "_paths.py" EXCLUDE PATTERN "__pycache__" EXCLUDE)
+  install(FILES ${PROJECT_BINARY_DIR}/python-install/_paths.py DESTINATION ${LIFTOFF_INSTALL_PYTHONDIR}/liftoff)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/apps/cmd_plot.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/apps
+    PROPERTIES COMPILE_DEFINITIONS "LIFTOFF_INSTALL_PYTHONDIR=\"${LIFTOFF_INSTALL_PYTHONDIR}\"")
 endif()
 
-# The C++ consumer (examples/cpp) built against a fresh install: docs/install.md.
+# Data files, found relative to the installed program (<prefix>/bin/liftoff -> <prefix>/share/liftoff):
+# the land polygons (keep_out: {land: true}, the maps' coastlines) and plotly.js (liftoff report),
+# both made by `make setup` in third_party_data/. Missing ones are skipped (the maps then say so).
+install(FILES ${PROJECT_SOURCE_DIR}/third_party_data/land-50m.geojson DESTINATION ${CMAKE_INSTALL_DATADIR}/liftoff OPTIONAL)
+set(_liftoff_npm ${PROJECT_SOURCE_DIR}/third_party_data/node_modules)
+install(FILES ${_liftoff_npm}/plotly.js-basic-dist-min/plotly-basic.min.js DESTINATION ${CMAKE_INSTALL_DATADIR}/liftoff OPTIONAL)
+install(FILES ${_liftoff_npm}/plotly.js-basic-dist-min/LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/liftoff
+        RENAME plotly.js.LICENSE OPTIONAL)
+install(FILES ${_liftoff_npm}/world-atlas/LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/liftoff
+        RENAME world-atlas.LICENSE OPTIONAL)
+
+# The install route, tested as a user takes it (docs/install.md): tests/install/cmake_install.sh.
 if(BUILD_TESTING)
-  add_test(NAME install.cpp_consumer
-    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-            -DWORK_DIR=${PROJECT_BINARY_DIR}/install-test -DCXX=${CMAKE_CXX_COMPILER}
-            -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
-            -DPYTHON=${Python3_EXECUTABLE} -DPYDIR=${LIFTOFF_INSTALL_PYTHONDIR}
-            -P ${PROJECT_SOURCE_DIR}/cmake/LiftoffInstallTest.cmake)
-  set_tests_properties(install.cpp_consumer PROPERTIES TIMEOUT 300)
+  add_test(NAME install.cmake
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/cmake_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+            ${Python3_EXECUTABLE} ${LIFTOFF_INSTALL_PYTHONDIR} ${CMAKE_CXX_COMPILER} "${CMAKE_CXX_COMPILER_LAUNCHER}")
+  set_tests_properties(install.cmake PROPERTIES TIMEOUT 300)
 endif()
 
 # The version the program prints is the project's (src/liftoff/io/version.hpp follows it).

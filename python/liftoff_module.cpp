@@ -30,6 +30,7 @@
 #include "liftoff/io/version.hpp"
 #include "liftoff/io/yaml_json.hpp"
 #include "liftoff/io/yaml_reader.hpp"
+#include "liftoff/io/zones_file.hpp"
 #include "liftoff/outputs/impact_point.hpp"
 #include "liftoff/outputs/orbital_elements.hpp"
 #include "liftoff/staging/optimal_staging.hpp"
@@ -141,6 +142,8 @@ PYBIND11_MODULE(_liftoff, mod) {
   mod.attr("__version__") = io::kProgramVersion;
   mod.attr("RESULT_SCHEMA_VERSION") = io::kResultSchemaVersion;
   mod.def("version_text", &io::version_text, "version_text() -> str: what `liftoff --version` prints.");
+  mod.def("_set_default_land_data", [](const std::string& f) { liftoff::io::set_default_land_data(f); }, py::arg("file"),
+          "The land polygons (GeoJSON) that keep_out: {land: true} uses when neither land_file nor $LIFTOFF_LAND_DATA names one.");
 
   // Never destroyed: a Python object must not be released after the interpreter is finalised.
   static auto* input_error = new py::exception<io::InputError>(mod, "InputError", PyExc_ValueError);

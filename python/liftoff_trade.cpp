@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include "liftoff/io/yaml_reader.hpp"
+#include "liftoff/io/zones_file.hpp"
 #include "liftoff/trade/sweep.hpp"
 
 namespace py = pybind11;
@@ -26,6 +27,8 @@ std::vector<trade::SweepAxis> axes_of(const std::vector<std::string>& keys, cons
 
 PYBIND11_MODULE(_trade, mod) {
   mod.doc() = "liftoff trade-study core (continuation plan and one point's solve).";
+  mod.def("_set_default_land_data", [](const std::string& f) { liftoff::io::set_default_land_data(f); }, py::arg("file"),
+          "The land polygons (GeoJSON) that keep_out: {land: true} uses when neither land_file nor $LIFTOFF_LAND_DATA names one.");
   // InputError is liftoff._liftoff.InputError (a ValueError), as for every other call.
   static py::object input_error = py::module_::import("liftoff._liftoff").attr("InputError");
   py::register_exception_translator([](std::exception_ptr p) {

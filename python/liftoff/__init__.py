@@ -21,13 +21,17 @@ the command line's message; other failures raise RuntimeError.
 """
 import os as _os
 
-from . import _liftoff
+from . import _data, _liftoff
 from ._liftoff import InputError, optimal_staging as _optimal_staging, version_text  # noqa: F401
 from .calculators import atmosphere, elements, geodetic, iip  # noqa: F401
 from .mission import Mission, load_mission, mission_from_dict, parse_mission  # noqa: F401
 from .records import FlightRun, Optimization, Record, Trajectory  # noqa: F401
 
 __version__ = _liftoff.__version__
+# keep_out: {land: true} in a mission loaded here uses the land file the package finds (its own
+# copy when installed; third_party_data/ of the source tree when built): liftoff/_data.py.
+if _data.land_file():
+    _liftoff._set_default_land_data(_data.land_file())
 RESULT_SCHEMA_VERSION = _liftoff.RESULT_SCHEMA_VERSION
 
 __all__ = [

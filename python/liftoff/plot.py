@@ -7,9 +7,10 @@ A result directory holds trajectory.csv and result.json (liftoff optimize) or su
 (liftoff simulate). Run as ``python3 -m liftoff.plot DIR [--out OUT] [--format png svg]``.
 
 Coastlines come from Natural Earth as packaged by the npm package ``world-atlas``
-(land-50m.json, TopoJSON), installed by ``make`` into third_party_data/; the file is found
-through $LIFTOFF_WORLD_ATLAS (the file or its folder), then third_party_data/ of the source
-tree. Without it the map is drawn without coastlines and a warning says so.
+(land-50m.json), converted once by ``make setup`` to GeoJSON (third_party_data/land-50m.geojson,
+the file the C++ core reads for ``keep_out: {land: true}`` too); the file is found through
+$LIFTOFF_LAND_DATA, then beside the installed package, then in third_party_data/ of the source
+tree (liftoff/_data.py). Without it the map is drawn without coastlines and a warning says so.
 """
 import argparse
 import csv
@@ -143,76 +144,19 @@ def iip_bounds(result):
 # ---------------------------------------------------------------------------------------------
 # Coastlines (world-atlas TopoJSON)
 # ---------------------------------------------------------------------------------------------
-def _source_dir():
-    env = os.environ.get("LIFTOFF_SOURCE_DIR")
-    if env:
-        return env
-    try:
-        from . import _paths  # written by CMake into the build tree
-        return _paths.SOURCE_DIR
-    except ImportError:
-        return os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+def find_world_atlas(name=None):
+    """Path of the land polygons (Natural Earth 1:50m as GeoJSON, land-50m.geojson), or None.
+
+    Found as $LIFTOFF_LAND_DATA, else beside the installed package, else in third_party_data/ of
+    the source tree (liftoff/_data.py; docs/install.md "Data files")."""
+    from . import _data
+    return _data.find(name) if name else _data.land_file()
 
 
-def find_world_atlas(name="land-50m.json"):
-    """Path of the world-atlas TopoJSON file, or None if it is not installed."""
-    candidates = []
-    env = os.environ.get("LIFTOFF_WORLD_ATLAS")
-    if env:
-        candidates += [env, os.path.join(env, name), os.path.join(env, "node_modules", "world-atlas", name)]
-    candidates.append(os.path.join(_source_dir(), "third_party_data", "node_modules", "world-atlas", name))
-    for c in candidates:
-        if os.path.isfile(c):
-            return c
-    return None
-
-
-def decode_topojson(path, object_name=None):
-    """Decode a TopoJSON file into rings: a list of (N, 2) arrays of (longitude, latitude) [deg].
-
-    Arcs are quantized and delta-encoded: position = cumulative sum of the integer pairs, then
-    scaled by transform.scale and shifted by transform.translate. A polygon ring lists arc
-    indices; a negative index ~i means arc i reversed; consecutive arcs share their end point.
-    """
-    with open(path) as f:
-        topo = json.load(f)
-    tr = topo.get("transform")
-    arcs = []
-    for arc in topo["arcs"]:
-        a = np.asarray(arc, dtype=float).reshape(-1, 2)
-        if tr:
-            a = np.cumsum(a, axis=0) * np.asarray(tr["scale"]) + np.asarray(tr["translate"])
-        arcs.append(a)
-
-    def ring(indices):
-        parts = []
-        for k, i in enumerate(indices):
-            a = arcs[i] if i >= 0 else arcs[~i][::-1]
-            parts.append(a if k == 0 else a[1:])
-        return np.concatenate(parts) if parts else np.zeros((0, 2))
-
-    objects = topo["objects"]
-    names = [object_name] if object_name else list(objects)
-    rings = []
-
-    def walk(g):
-        t = g.get("type")
-        if t == "GeometryCollection":
-            for h in g.get("geometries", []):
-                walk(h)
-        elif t == "Polygon":
-            rings.extend(ring(r) for r in g["arcs"])
-        elif t == "MultiPolygon":
-            for poly in g["arcs"]:
-                rings.extend(ring(r) for r in poly)
-        elif t == "LineString":
-            rings.append(ring(g["arcs"]))
-        elif t == "MultiLineString":
-            rings.extend(ring(r) for r in g["arcs"])
-
-    for n in names:
-        walk(objects[n])
-    return rings
+def read_land(path):
+    """The rings of a GeoJSON land file: a list of (N, 2) arrays of (longitude, latitude) [deg]."""
+    from . import _data
+    return _data.read_land(path)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -403,7 +347,7 @@ def _map(traj, result, title):
     if atlas:
         try:
             from matplotlib.patches import Polygon
-            for r in decode_topojson(atlas):
+            for r in read_land(atlas):
                 if len(r) < 2:
                     continue
                 rx = _unwrap_lon(r[:, 0], ref)
@@ -419,10 +363,10 @@ def _map(traj, result, title):
             warnings.warn("liftoff.plot: cannot read the coastlines in %s (%s); map drawn without them" % (atlas, exc))
             data["coastlines"] = None
     else:
-        warnings.warn("liftoff.plot: coastline data (world-atlas land-50m.json) not found; the map is drawn "
-                      "without coastlines. Install it with make (npm world-atlas into third_party_data/) "
-                      "or set LIFTOFF_WORLD_ATLAS.", stacklevel=3)
-        ax.text(0.01, 0.99, "coastlines not available (world-atlas not installed)", transform=ax.transAxes,
+        warnings.warn("liftoff.plot: coastline data (land-50m.geojson) not found; the map is drawn "
+                      "without coastlines. Make it with make setup (third_party_data/) "
+                      "or set LIFTOFF_LAND_DATA.", stacklevel=3)
+        ax.text(0.01, 0.99, "coastlines not available (land-50m.geojson not found)", transform=ax.transAxes,
                 fontsize=8, color="0.4", va="top")
     ax.set_facecolor("#e6f0f8" if data["coastlines"] else "white")
 

@@ -64,7 +64,9 @@ def _mission_text(mission):
 
 def _solve_task(text, file_name, keys, values, warm, solver, max_iterations):
     """One point (runs on a worker: plain arguments in, a plain dict out)."""
-    from liftoff import _trade
+    from liftoff import _data, _trade
+    if _data.land_file():  # the worker's copy of the core looks for the land polygons itself
+        _trade._set_default_land_data(_data.land_file())
     return _trade.solve_point(text, file_name, keys, values, warm, solver, max_iterations)
 
 
@@ -94,7 +96,9 @@ class _Inline:
 def sweep(mission, grid, executor=None, solver=None, max_iterations=0):
     """Solve `mission` at every point of `grid` (dict KEY -> list of values); one SweepPoint per
     point, in grid order. Bad keys or values raise InputError before anything is solved."""
-    from liftoff import _trade
+    from liftoff import _data, _trade
+    if _data.land_file():
+        _trade._set_default_land_data(_data.land_file())
     text, file_name = _mission_text(mission)
     keys = list(grid.keys())
     lists = [[float(v) for v in grid[k]] for k in keys]

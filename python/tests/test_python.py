@@ -123,8 +123,9 @@ def test_plot_result_files_and_data(reference_dir, tmp_path):
 
 
 def test_plot_map_without_coastlines_warns(reference_dir, tmp_path, monkeypatch):
-    monkeypatch.setenv("LIFTOFF_WORLD_ATLAS", str(tmp_path / "nowhere"))
-    monkeypatch.setenv("LIFTOFF_SOURCE_DIR", str(tmp_path / "nowhere"))
+    import liftoff._data
+    monkeypatch.delenv("LIFTOFF_LAND_DATA", raising=False)
+    monkeypatch.setattr(liftoff._data, "candidates", lambda name: [str(tmp_path / "nowhere" / name)])
     with pytest.warns(UserWarning, match="coastline"):
         files = liftoff.plot.plot_result(reference_dir, str(tmp_path / "p"), formats=("png",))
     assert files.data["map"]["coastlines"] is None
@@ -138,15 +139,16 @@ def test_iip_bounds_from_constraints():
         {"object": "stage1", "axis": "longitude", "lower": None, "upper": 128.3}]
 
 
-def test_topojson_decoding(tmp_path):
-    topo = {"type": "Topology", "transform": {"scale": [0.5, 0.25], "translate": [100.0, 10.0]},
-            "arcs": [[[0, 0], [2, 0], [0, 4]], [[2, 4], [-2, 0], [0, -4]]],
-            "objects": {"land": {"type": "GeometryCollection",
-                                 "geometries": [{"type": "Polygon", "arcs": [[0, 1]]}]}}}
-    p = tmp_path / "t.json"
-    p.write_text(json.dumps(topo))
-    (ring,) = liftoff.plot.decode_topojson(str(p))
+def test_land_geojson_reading(tmp_path):
+    geo = {"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {}, "geometry": {
+        "type": "MultiPolygon", "coordinates": [[[[100, 10], [101, 10], [101, 11], [100, 11], [100, 10]]]]}}]}
+    p = tmp_path / "t.geojson"
+    p.write_text(json.dumps(geo))
+    (ring,) = liftoff.plot.read_land(str(p))
     np.testing.assert_allclose(ring, [[100, 10], [101, 10], [101, 11], [100, 11], [100, 10]])
+    p.write_text(json.dumps({"type": "Topology", "arcs": [], "objects": {}}))
+    with pytest.raises(ValueError, match="TopoJSON"):
+        liftoff.plot.read_land(str(p))
 
 
 def test_plot_compare_missing_files(tmp_path, reference_dir):

@@ -113,7 +113,7 @@ TEST(SafetyZones, GeoJsonAndLand) {
   const auto z = io::load_geojson_zone(tmp.string());
   EXPECT_NEAR(sd_deg(z, 0.0, 10.5), 0.5, 1e-12);
   std::filesystem::remove(tmp);
-  const std::string land = source_dir() + "/third_party_data/node_modules/world-atlas/land-50m.json";
+  const std::string land = source_dir() + "/third_party_data/land-50m.geojson";
   if (!std::filesystem::exists(land)) GTEST_SKIP() << "no Natural Earth data (make setup)";
   const auto& l = io::land_zone(land);
   EXPECT_GT(l.polygons.size(), 1000u);
@@ -131,7 +131,7 @@ TEST(SafetyZones, GeoJsonAndLand) {
 
 TEST(SafetyZones, MissionKeysLoad) {
   const std::string dir = source_dir();
-  if (!std::filesystem::exists(dir + "/third_party_data/node_modules/world-atlas/land-50m.json")) GTEST_SKIP();
+  if (!std::filesystem::exists(dir + "/third_party_data/land-50m.geojson")) GTEST_SKIP();
   const io::MissionFile m = io::load_mission(dir + "/cases/kslv2-case3-zones.yaml");
   ASSERT_EQ(m.problem.safety.drop_zones.size(), 2u);
   EXPECT_EQ(m.problem.safety.drop_zones[0].object, "stage1");
@@ -175,7 +175,7 @@ TEST(SafetyZones, ContainmentAgreesWithBoostGeometry) {
     for (double lo = -0.55; lo < 4.6; lo += 0.1, ++n)
       ASSERT_EQ(safety::contains(L, la * constants::deg, lo * constants::deg),
                 safety::contains_boost(L, la * constants::deg, lo * constants::deg)) << la << " " << lo;
-  const std::string land = source_dir() + "/third_party_data/node_modules/world-atlas/land-50m.json";
+  const std::string land = source_dir() + "/third_party_data/land-50m.geojson";
   if (!std::filesystem::exists(land)) GTEST_SKIP();
   const auto& l = io::land_zone(land);
   std::vector<const safety::Polygon*> near;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -190,38 +191,19 @@ safety::Zone load_geojson_zone(const std::string& path) {
   return z;
 }
 
-safety::Zone decode_topojson(const std::string& text, const std::string& object, const std::string& what) {
-  const json j = json::parse(text);
-  const auto& tr = j.at("transform");
-  const double sx = tr.at("scale")[0], sy = tr.at("scale")[1], tx = tr.at("translate")[0], ty = tr.at("translate")[1];
-  // Arcs: quantised, delta-encoded [x, y] positions.
-  std::vector<std::vector<safety::LatLonDeg>> arcs;
-  for (const auto& a : j.at("arcs")) {
-    std::vector<safety::LatLonDeg> pts;
-    long x = 0, y = 0;
-    for (const auto& p : a) {
-      x += p[0].get<long>();
-      y += p[1].get<long>();
-      pts.push_back({y * sy + ty, x * sx + tx});
-    }
-    arcs.push_back(std::move(pts));
-  }
-  auto ring_of_arcs = [&](const json& idx) {
-    std::vector<safety::LatLonDeg> ring;
-    for (const auto& ij : idx) {
-      const long i = ij.get<long>();
-      std::vector<safety::LatLonDeg> a = arcs.at(i >= 0 ? i : ~i);
-      if (i < 0) std::reverse(a.begin(), a.end());
-      ring.insert(ring.end(), a.begin() + (ring.empty() ? 0 : 1), a.end());
-    }
-    return ring;
-  };
+namespace {
+
+// The land polygons as GeoJSON (a FeatureCollection of MultiPolygons: what topo2geo makes of
+// world-atlas land-50m.json at set-up). Unlike a zone file, slivers the sphere's validity test
+// refuses (tiny islets) are left out, and Antarctica too (see the header).
+safety::Zone decode_land_geojson(const json& g, const std::string& what) {
   safety::Zone z;
-  z.name = object;
+  z.name = "land";
   z.source = what;
   auto add_polygon = [&](const json& rings) {
     std::vector<std::vector<safety::LatLonDeg>> rs;
-    for (const auto& r : rings) rs.push_back(ring_of_arcs(r));
+    for (const auto& r : rings) rs.push_back(ring_of(r, what));
+    if (rs.empty()) return;
     for (const auto& v : rs.front())
       if (std::abs(v.latitude_deg) > 89.9) return;  // Antarctica (see the header)
     try {
@@ -230,44 +212,88 @@ safety::Zone decode_topojson(const std::string& text, const std::string& object,
       // A sliver the sphere's validity test refuses (tiny islets): left out, counted in docs.
     }
   };
-  std::function<void(const json&)> add = [&](const json& g) {
-    const std::string type = g.at("type");
-    if (type == "GeometryCollection") for (const auto& x : g.at("geometries")) add(x);
-    else if (type == "Polygon") add_polygon(g.at("arcs"));
-    else if (type == "MultiPolygon") for (const auto& p : g.at("arcs")) add_polygon(p);
+  std::function<void(const json&, int)> add = [&](const json& x, int depth) {
+    if (depth > 8 || !x.is_object()) throw InputError(fmt::format("{}: not a GeoJSON land file", what));
+    const std::string type = x.value("type", "");
+    if (type == "FeatureCollection") for (const auto& f : x.at("features")) add(f, depth + 1);
+    else if (type == "Feature") add(x.at("geometry"), depth + 1);
+    else if (type == "GeometryCollection") for (const auto& f : x.at("geometries")) add(f, depth + 1);
+    else if (type == "Polygon") add_polygon(x.at("coordinates"));
+    else if (type == "MultiPolygon") for (const auto& p : x.at("coordinates")) add_polygon(p);
+    else if (type == "Topology")
+      throw InputError(fmt::format("{}: a TopoJSON file; liftoff reads the GeoJSON that make setup converts it to "
+                                   "(third_party_data/{})", what, kLandFileName));
+    else throw InputError(fmt::format("{}: GeoJSON type '{}' is not a polygon", what, type));
   };
-  add(j.at("objects").at(object));
+  add(g, 0);
   return z;
+}
+
+std::mutex& default_land_mutex() {
+  static std::mutex m;
+  return m;
+}
+std::string& default_land_file() {
+  static std::string f;
+  return f;
+}
+
+bool is_file(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec);
+}
+
+}  // namespace
+
+void set_default_land_data(const std::string& file) {
+  std::lock_guard<std::mutex> lock(default_land_mutex());
+  default_land_file() = file;
+}
+
+std::string find_land_data(const std::string& start) {
+  if (const char* env = std::getenv("LIFTOFF_LAND_DATA"); env && *env) return env;
+  {
+    std::lock_guard<std::mutex> lock(default_land_mutex());
+    if (!default_land_file().empty() && is_file(default_land_file())) return default_land_file();
+  }
+  // Installed: <prefix>/bin/liftoff -> <prefix>/share/liftoff/; pip: liftoff/bin/liftoff -> liftoff/data/.
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    for (const fs::path& p : {exe.parent_path().parent_path() / "share" / "liftoff" / kLandFileName,
+                              exe.parent_path().parent_path() / "data" / kLandFileName})
+      if (is_file(p)) return p.string();
+  }
+  // The source tree: third_party_data/ in the start directory or a parent, else the working directory's.
+  const fs::path rel = fs::path("third_party_data") / kLandFileName;
+  for (const fs::path& from : {start.empty() ? fs::current_path() : fs::path(start), fs::current_path()}) {
+    for (fs::path dir = fs::absolute(from);; dir = dir.parent_path()) {
+      if (is_file(dir / rel)) return (dir / rel).string();
+      if (dir == dir.parent_path()) break;
+    }
+  }
+  return {};
 }
 
 const safety::Zone& land_zone(const std::string& path, const std::string& start) {
   static std::mutex mutex;
   static std::map<std::string, safety::Zone> cache;
-  std::string file = path;
-  if (file.empty()) {
-    if (const char* env = std::getenv("LIFTOFF_LAND_DATA")) file = env;
-  }
-  if (file.empty()) {
-    const fs::path rel = fs::path("third_party_data") / "node_modules" / "world-atlas" / "land-50m.json";
-    for (const fs::path& from : {start.empty() ? fs::current_path() : fs::path(start), fs::current_path()}) {
-      for (fs::path dir = fs::absolute(from); file.empty(); dir = dir.parent_path()) {
-        if (fs::exists(dir / rel)) file = (dir / rel).string();
-        if (dir == dir.parent_path()) break;
-      }
-    }
-  }
+  const std::string file = path.empty() ? find_land_data(start) : path;
   if (file.empty())
-    throw InputError("land: true needs the Natural Earth land polygons (third_party_data/node_modules/world-atlas/land-50m.json, "
-                     "installed by make setup) or $LIFTOFF_LAND_DATA naming that file");
+    throw InputError(fmt::format("land: true needs the Natural Earth land polygons (third_party_data/{}, made by make setup; "
+                                 "share/liftoff/{} of an installed liftoff) or $LIFTOFF_LAND_DATA naming that file",
+                                 kLandFileName, kLandFileName));
   std::lock_guard<std::mutex> lock(mutex);
   auto it = cache.find(file);
   if (it != cache.end()) return it->second;
   const std::string text = read_input_file(file, "land polygon file", limits::max_land_bytes);
   safety::Zone z;
   try {
-    z = decode_topojson(text, "land", "natural-earth land-50m");
-  } catch (const std::exception& e) {  // JSON errors, and arc indices out of range
-    throw InputError(fmt::format("{}: not a world-atlas TopoJSON file: {}", file, e.what()));
+    z = decode_land_geojson(json::parse(text), "natural-earth land-50m");
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", file, e.what()));
+  } catch (const std::exception& e) {  // JSON errors
+    throw InputError(fmt::format("{}: not a GeoJSON land file: {}", file, e.what()));
   }
   z.name = "land";
   return cache.emplace(file, std::move(z)).first->second;
