@@ -37,7 +37,8 @@ RESULT_SCHEMA_VERSION = _liftoff.RESULT_SCHEMA_VERSION
 __all__ = [
     "InputError", "Mission", "atmosphere", "elements", "geodetic", "iip", "load_mission",
     "parse_mission", "mission_from_dict", "as_mission", "simulate", "optimize", "optimal_staging",
-    "Record", "Trajectory", "FlightRun", "Optimization", "version_text", "sweep", "SweepPoint",
+    "Record", "Trajectory", "FlightRun", "Optimization", "version_text", "sweep", "SweepPoint", "SweepResult",
+    "read_result", "read_impacts",
 ]
 
 
@@ -117,4 +118,45 @@ def optimal_staging(stages, total_delta_v_m_s, payload_mass_kg, fairing=None):
     return Record(_optimal_staging(list(stages), float(total_delta_v_m_s), float(payload_mass_kg), fairing))
 
 
-from .sweep import SweepPoint, sweep  # noqa: E402,F401  (trade studies, docs/trade-studies.md)
+from .sweep import SweepPoint, SweepResult, sweep  # noqa: E402,F401  (trade studies, docs/trade-studies.md)
+
+
+def read_result(folder):
+    """The result folder of ``liftoff optimize`` (an Optimization) or ``liftoff simulate`` (a FlightRun):
+    result.json or summary.json, and trajectory.csv, read back."""
+    import json as _json
+    from .plot import read_trajectory as _read_trajectory
+    folder = _os.fspath(folder)
+    traj_path = _os.path.join(folder, "trajectory.csv")
+    traj = Trajectory(_read_trajectory(traj_path)) if _os.path.exists(traj_path) else Trajectory({})
+    for name in ("result.json", "summary.json"):
+        p = _os.path.join(folder, name)
+        if _os.path.exists(p):
+            with open(p) as f:
+                d = _json.load(f)
+            if name == "result.json":
+                return Optimization(status=d.get("status", ""), result=Record(d), trajectory=traj)
+            return FlightRun(ok=d.get("flight_status") == "completed", message=d.get("flight_status", ""),
+                             summary=Record(d), trajectory=traj)
+    raise InputError("%s: no result.json or summary.json" % folder)
+
+
+def read_impacts(folder):
+    """The impacts of a ``liftoff dispersion`` (impacts.csv in FOLDER or FOLDER/dispersion) as a
+    pandas DataFrame: one row per sample and object (latitude, longitude, time, in zone, on land)."""
+    from ._display import dataframe
+    import csv as _csv
+    folder = _os.fspath(folder)
+    for d in (folder, _os.path.join(folder, "dispersion")):
+        p = _os.path.join(d, "impacts.csv")
+        if _os.path.exists(p):
+            with open(p, newline="") as f:
+                rows = list(_csv.DictReader(f))
+            cols = {k: [r[k] for r in rows] for k in (rows[0].keys() if rows else [])}
+            for k, v in cols.items():
+                if k in ("sample", "impacts"):
+                    cols[k] = [int(x) for x in v]
+                elif k != "object":
+                    cols[k] = [float(x) if x not in ("", None) else float("nan") for x in v]
+            return dataframe(cols)
+    raise InputError("%s: no impacts.csv (liftoff dispersion writes it)" % folder)

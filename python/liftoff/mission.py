@@ -132,6 +132,18 @@ class Mission(_liftoff.Mission):
     def __repr__(self):
         return "<liftoff.Mission %r from %s>" % (self.name, self.source_file)
 
+    def _repr_html_(self):
+        import html
+        d = self.to_dict()
+        v = d.get("vehicle") or {}
+        rows = [("mission", self.name), ("file", self.source_file),
+                ("payload mass", "%s kg" % v.get("payload_mass_kg")),
+                ("stages", ", ".join(s.get("name", "?") for s in v.get("stages") or [])),
+                ("phases", ", ".join(p.get("phase", "?") for p in d.get("flight") or [] if isinstance(p, dict))
+                 if isinstance(d.get("flight"), list) else str(d.get("flight")))]
+        return "<b>liftoff mission</b><table>%s</table>" % "".join(
+            "<tr><td>%s</td><td>%s</td></tr>" % (html.escape(str(a)), html.escape(str(b))) for a, b in rows)
+
 
 def load_mission(path):
     """load_mission(path) -> Mission

@@ -14,6 +14,8 @@ import json
 
 import numpy as np
 
+from . import _display
+
 
 def _wrap(value):
     if isinstance(value, Record):
@@ -61,6 +63,12 @@ class Record(dict):
         """The plain JSON dict (nested dicts and lists; a copy)."""
         return _plain(self)
 
+    def __repr__(self):
+        text = dict.__repr__(self)
+        if len(text) <= _display.MAX_REPR:
+            return text
+        return _display.clip("%s(%d fields: %s)" % (type(self).__name__, len(self), ", ".join(map(str, self))))
+
     def to_json(self, **kwargs):
         """The JSON text (as the result file, with json.dumps options)."""
         return json.dumps(self, **kwargs)
@@ -74,6 +82,16 @@ class Trajectory(Record):
 
     def to_dict(self):
         return {k: np.array(v) for k, v in self.items()}
+
+    def to_dataframe(self):
+        """The trajectory as a pandas DataFrame, one row per output time, one column per CSV column."""
+        return _display.dataframe({k: (list(v) if not isinstance(v, np.ndarray) else v) for k, v in self.items()})
+
+    def __repr__(self):
+        return _display.clip("Trajectory(%s: %s)" % (_display.trajectory_summary(self), ", ".join(self)))
+
+    def _repr_html_(self):
+        return "<p>Trajectory: %s</p>" % _display.trajectory_summary(self) + self.to_dataframe().head(8).to_html()
 
 
 class _ItemAccess:
@@ -107,6 +125,17 @@ class FlightRun(_ItemAccess):
         """summary.json as a plain dict."""
         return self.summary.to_dict()
 
+    def __repr__(self):
+        return _display.clip("FlightRun(ok=%r, message=%r, %s, trajectory: %s)" % (
+            self.ok, self.message, ", ".join("%s=%s" % kv for kv in _display.result_rows(self.summary)[1:]),
+            _display.trajectory_summary(self.trajectory)))
+
+    def _repr_html_(self):
+        return ("<b>liftoff flight</b> (%s)" % ("completed" if self.ok else self.message)
+                + _display.html_table(_display.result_rows(self.summary))
+                + _display.html_table(_display.stage_rows(self.summary),
+                                      ["stage", "propellant", "structure", "burn time", "delta-v"]))
+
 
 @dataclasses.dataclass(frozen=True)
 class Optimization(_ItemAccess):
@@ -130,3 +159,17 @@ class Optimization(_ItemAccess):
     def to_dict(self):
         """result.json as a plain dict."""
         return self.result.to_dict()
+
+    def __repr__(self):
+        rows = dict(_display.result_rows(self.result))
+        return _display.clip("Optimization(status=%r, mission=%r, liftoff_mass=%s, payload_mass=%s, final_orbit=%s, "
+                             "solver=%s, trajectory: %s)" % (
+                                 self.status, rows.get("mission"), rows.get("lift-off mass"), rows.get("payload mass"),
+                                 rows.get("final orbit"), rows.get("solver"),
+                                 _display.trajectory_summary(self.trajectory)))
+
+    def _repr_html_(self):
+        return ("<b>liftoff optimisation: %s</b>" % self.status
+                + _display.html_table(_display.result_rows(self.result))
+                + _display.html_table(_display.stage_rows(self.result),
+                                      ["stage", "propellant", "structure", "burn time", "delta-v"]))

@@ -22,7 +22,7 @@ import dataclasses as _dc
 import json as _json
 import os as _os
 
-__all__ = ["SweepPoint", "sweep"]
+__all__ = ["SweepPoint", "SweepResult", "sweep"]
 
 
 @_dc.dataclass
@@ -44,6 +44,33 @@ class SweepPoint:
     sensitivities: list        # result.json's `sensitivities`
     result: dict               # the whole result.json
     x: list                    # the optimum (scaled variables), a warm start for neighbours
+
+    def __repr__(self):
+        return "SweepPoint(index=%d, values=%r, status=%r, objective_kg=%s, iterations=%d, start=%r)" % (
+            self.index, self.values, self.status, self.objective_kg, self.iterations, self.start)
+
+
+class SweepResult(list):
+    """The points of a sweep (a list of SweepPoint, in grid order) with a table view."""
+
+    def to_dataframe(self):
+        """One row per point: the grid values, status, masses, iterations, start, wall time."""
+        from ._display import dataframe
+        keys = list(self[0].values) if self else []
+        cols = {k: [p.values[k] for p in self] for k in keys}
+        for f in ("status", "objective_kg", "liftoff_mass_kg", "payload_mass_kg", "iterations", "total_iterations",
+                  "start", "warm_from", "wall_time_s", "diagnosis"):
+            cols[f] = [getattr(p, f) for p in self]
+        return dataframe(cols)
+
+    def __repr__(self):
+        from ._display import clip
+        ok = sum(p.status in ("optimal", "acceptable") for p in self)
+        return clip("SweepResult(%d points, %d converged: %s)" % (len(self), ok, ", ".join(
+            "%s %s" % (p.values, p.status) for p in self)))
+
+    def _repr_html_(self):
+        return "<b>liftoff sweep</b>: %d points" % len(self) + self.to_dataframe().to_html(index=False)
 
 
 def _mission_text(mission):
@@ -148,4 +175,4 @@ def sweep(mission, grid, executor=None, solver=None, max_iterations=0):
             objective_kg=_objective_kg(result), iterations=r["iterations"], total_iterations=r["total_iterations"],
             wall_time_s=r["wall_time_s"], diagnosis=r["diagnosis"], sensitivities=result.get("sensitivities", []),
             result=result, x=list(r["x"])))
-    return points
+    return SweepResult(points)

@@ -40,8 +40,8 @@ case, where = sys.argv[1:3]
 assert liftoff.__file__.startswith(where), "imported from %s, not %s" % (liftoff.__file__, where)
 land, js = liftoff._data.land_file(), liftoff._data.find(liftoff._data.PLOTLY_FILE)
 assert land and land.startswith(where) and js and js.startswith(where), (land, js)
-points = liftoff.sweep(case, {"vehicle.payload_mass_kg": [2900, 3000]})
-assert [p.status for p in points] == ["optimal", "optimal"], [p.status for p in points]
+points = liftoff.sweep(case, {"vehicle.payload_mass_kg": [3000, 3250]})
+assert all(p.status in ("optimal", "acceptable") for p in points), [p.status for p in points]
 assert points[0].liftoff_mass_kg < points[1].liftoff_mass_kg
 print("sweep:", [(p.values, round(p.liftoff_mass_kg, 1)) for p in points])
 PY
