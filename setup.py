@@ -14,8 +14,8 @@ What goes into the package (site-packages/liftoff/):
 The CMake build goes to build-pip/ (Release, no tests; ccache when installed, with the same
 base directory as `make build`, so objects already compiled there are cache hits), or to
 $LIFTOFF_BUILD_DIR: an existing CMake build tree configured with this Python, reused (its
-targets are brought up to date). setuptools' own files go to build-pip/setuptools/, never to
-build/ (the CMake build folder of `make build`).
+targets are brought up to date). setuptools' own files (and its egg-info) go to
+build-pip/setuptools/, never to build/ (the CMake build folder of `make build`).
 """
 import glob
 import os
@@ -44,7 +44,9 @@ class CMakeBuild(build_ext):
     built = False
 
     def _cmake_build(self):
-        build_dir = os.environ.get("LIFTOFF_BUILD_DIR") or os.path.join(PIP_BUILD, "cmake")
+        # build-pip/ sits at the same depth as build/: with CCACHE_BASEDIR the compile commands
+        # (relative include paths) are then the same, and objects of `make build` are cache hits.
+        build_dir = os.environ.get("LIFTOFF_BUILD_DIR") or PIP_BUILD
         env = dict(os.environ)
         if not os.path.exists(os.path.join(build_dir, "CMakeCache.txt")):
             cmd = ["cmake", "-S", ROOT, "-B", build_dir, "-DCMAKE_BUILD_TYPE=Release",
@@ -90,7 +92,8 @@ class CMakeBuild(build_ext):
                       file=sys.stderr)
 
 
+os.makedirs(os.path.join(PIP_BUILD, "setuptools"), exist_ok=True)  # egg_info needs its base to exist
 setup(ext_modules=[CMakeExtension("liftoff._liftoff"), CMakeExtension("liftoff._trade")],
       cmdclass={"build_ext": CMakeBuild},
       options={"build": {"build_base": os.path.join(PIP_BUILD, "setuptools")},
-               "egg_info": {"egg_base": PIP_BUILD}})
+               "egg_info": {"egg_base": os.path.join(PIP_BUILD, "setuptools")}})

@@ -132,6 +132,8 @@ void require_finite_trajectory(const fs::path& csv) {
   }
 }
 
+}  // namespace
+
 void require_result_dir(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw io::InputError(fmt::format("{}: no such result directory", io::printable(dir)));
@@ -153,8 +155,6 @@ void require_result_dir(const std::string& dir) {
     if (const fs::path p = fs::path(dir) / name; fs::exists(p, ec))
       io::check_input_file(p.string(), "result file", io::limits::max_trajectory_bytes);
 }
-
-}  // namespace
 
 void add_plots(CLI::App& app, Action& action) {
   struct Opts {

@@ -19,8 +19,12 @@ void add_plots(CLI::App& app, Action& action);     // plot, kml (cmd_plot.cpp)
 void add_dispersion(CLI::App& app, Action& action);  // dispersion (cmd_dispersion.cpp)
 void add_sweep(CLI::App& app, Action& action);     // sweep (cmd_sweep.cpp)
 void add_sequence(CLI::App& app, Action& action);  // sequence (cmd_sequence.cpp): flight: auto written out
+void add_report(CLI::App& app, Action& action);    // report, optimize --report (cmd_report.cpp); after add_optimize
 
 // Runs /usr/bin/python3 -m MODULE ARGS... with the liftoff package on PYTHONPATH (cmd_plot.cpp).
 int run_python_module(const std::string& module, const std::vector<std::string>& args);
+
+// Throws InputError unless DIR is a folder whose result files are readable and bounded (cmd_plot.cpp).
+void require_result_dir(const std::string& dir);
 
 }  // namespace liftoff::app

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   liftoff::app::add_sweep(app, action);
   liftoff::app::add_dispersion(app, action);
   liftoff::app::add_sequence(app, action);
+  liftoff::app::add_report(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

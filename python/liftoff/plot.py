@@ -596,6 +596,63 @@ class _Progress:
             print("liftoff plot: wrote %s (T+%.1f s)" % (self._shown(path), dt), file=sys.stderr, flush=True)
 
 
+def plot_dispersion(disp_dir, out_dir=None, formats=("png",)):
+    """The impacts of a ``liftoff dispersion`` folder on their own (no trajectory): one map per
+    object with its zone, its ellipse, the samples and the nominal point, with coastlines."""
+    disp, samples = read_dispersion(disp_dir)
+    out_dir = out_dir or disp_dir
+    files = PlotFiles()
+    if not disp:
+        return files
+    atlas = find_world_atlas()
+    rings = read_land(atlas) if atlas else []
+    objects = [o for o in disp.get("objects", []) or [] if o.get("object") in samples]
+    if not objects:
+        return files
+    fig, axes = plt.subplots(1, len(objects), figsize=(5.2 * len(objects), 5.4), squeeze=False)
+    colours = ["tab:green", "tab:purple", "tab:brown", "tab:cyan", "tab:olive"]
+    for k, (ax, o) in enumerate(zip(axes.flat, objects)):
+        la, lo = samples[o["object"]]
+        ref = float(np.mean(lo))
+        lo = _unwrap_lon(lo, ref)
+        c = colours[k % len(colours)]
+        xs, ys = [lo], [la]
+        for ring in o.get("zone_lat_lon_deg", []) or []:
+            zx = _unwrap_lon([v[1] for v in ring] + [ring[0][1]], ref)
+            zy = [v[0] for v in ring] + [ring[0][0]]
+            ax.fill(zx, zy, facecolor="#2ca02c22", edgecolor="#2ca02c", lw=1.2, label="drop zone", zorder=2)
+            xs.append(zx)
+            ys.append(zy)
+        ax.plot(lo, la, ".", ms=2.5, color=c, alpha=0.5, label="%d impacts" % len(la), zorder=3)
+        ell = (o.get("ellipse") or {}).get("outline_lat_lon_deg") or []
+        if ell:
+            ax.plot(_unwrap_lon([v[1] for v in ell], ref), [v[0] for v in ell], color="k", lw=0.9,
+                    label="%g%% ellipse" % (100 * (o["ellipse"].get("probability") or 0)), zorder=4)
+        nom = o.get("nominal") or {}
+        if "latitude_deg" in nom:
+            ax.plot(_unwrap_lon([nom["longitude_deg"]], ref), [nom["latitude_deg"]], "x", color="tab:red", ms=9,
+                    mew=2, label="nominal impact", zorder=5)
+        x = np.concatenate([np.asarray(v, float) for v in xs])
+        y = np.concatenate([np.asarray(v, float) for v in ys])
+        pad = max(0.2, 0.1 * max(np.ptp(x), np.ptp(y)))
+        x0, x1, y0, y1 = x.min() - pad, x.max() + pad, y.min() - pad, y.max() + pad
+        for r in rings:
+            rx = _unwrap_lon(r[:, 0], ref)
+            if rx.max() >= x0 and rx.min() <= x1 and r[:, 1].max() >= y0 and r[:, 1].min() <= y1:
+                ax.plot(rx, r[:, 1], color="#7a6f5a", lw=0.6, zorder=1)
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+        ax.set_aspect(1.0 / max(0.2, math.cos(math.radians((y0 + y1) / 2))))
+        ax.xaxis.set_major_formatter(FuncFormatter(_lon_fmt))
+        ax.yaxis.set_major_formatter(FuncFormatter(_lat_fmt))
+        ax.set_title("%s: P(outside zone) %s" % (o["object"], o.get("probability_outside_zone", "–")), fontsize=10)
+        ax.legend(fontsize=7, loc="best")
+        ax.grid(True, alpha=0.3)
+    fig.suptitle("Dispersion: %s samples, %s" % (disp.get("samples"), disp.get("mission", "")), fontsize=11)
+    _save(fig, out_dir, "dispersion", formats, files)
+    return files
+
+
 def main(argv=None):
     """Command line: python3 -m liftoff.plot DIR [--out OUT] [--format png svg pdf]."""
     ap = argparse.ArgumentParser(prog="liftoff plot", description="Draw the pictures of a liftoff result directory.")
@@ -615,6 +672,14 @@ def main(argv=None):
 
     progress = _Progress(shown=shown)
     try:
+        if a.out:
+            os.makedirs(a.out, exist_ok=True)
+        if os.path.exists(os.path.join(a.dir, "sweep.json")):  # a liftoff sweep folder
+            from .sweep_plot import plot_sweep
+            written += plot_sweep(a.dir, tuple(a.format), out_dir=a.out)
+        elif (not os.path.exists(os.path.join(a.dir, "trajectory.csv"))
+              and os.path.exists(os.path.join(a.dir, "dispersion.json"))):  # a liftoff dispersion folder
+            written += plot_dispersion(a.dir, a.out, tuple(a.format))
         if os.path.exists(os.path.join(a.dir, "trajectory.csv")):
             written += plot_result(a.dir, a.out, tuple(a.format), progress, jobs=2)
         subs = [m for m in ("sequential", "simultaneous") if os.path.exists(os.path.join(a.dir, m, "trajectory.csv"))]
@@ -627,7 +692,7 @@ def main(argv=None):
         print("error: %s" % exc, file=sys.stderr)
         return 2
     if not written:
-        print("error: %s: no trajectory.csv (nor a compare result) to plot" % a.dir, file=sys.stderr)
+        print("error: %s: no trajectory.csv (nor a compare, sweep or dispersion result) to plot" % a.dir, file=sys.stderr)
         return 2
     for p in written:
         print(shown(p))

@@ -17,9 +17,9 @@ def _number(s):
         return None
 
 
-def plot_sweep(directory, formats=("png",)):
+def plot_sweep(directory, formats=("png",), out_dir=None):
     """Draw the objective against each swept key of a `liftoff sweep` directory (failed points
-    marked); returns the files written."""
+    marked) into out_dir (default: the directory); returns the files written."""
     import matplotlib
     matplotlib.use(_os.environ.get("MPLBACKEND", "Agg"))
     import matplotlib.pyplot as plt
@@ -56,7 +56,7 @@ def plot_sweep(directory, formats=("png",)):
             ax.legend(fontsize=8)
         stem = "sweep_" + "".join(c if c.isalnum() else "_" for c in key)
         for fmt in formats:
-            path = _os.path.join(directory, "%s.%s" % (stem, fmt))
+            path = _os.path.join(out_dir or directory, "%s.%s" % (stem, fmt))
             fig.savefig(path, dpi=110, bbox_inches="tight")
             written.append(path)
         plt.close(fig)

@@ -28,7 +28,7 @@ step "pip install ."
    --no-build-isolation --no-index .) > "$work/pip.log" 2>&1 || { cat "$work/pip.log"; fail "pip install ."; }
 after=$(cd "$work/src" && find build python | sort)
 [ "$before" = "$after" ] || { diff <(echo "$before") <(echo "$after") || true; fail "pip wrote into build/ or python/"; }
-[ ! -e "$work/src/build-pip/cmake" ] || fail "LIFTOFF_BUILD_DIR given, yet build-pip/cmake configured"
+[ ! -e "$work/src/build-pip/CMakeCache.txt" ] || fail "LIFTOFF_BUILD_DIR given, yet build-pip/ configured"
 site=$("$work/venv/bin/python" -c "import sysconfig; print(sysconfig.get_path('platlib'))")
 for f in liftoff/bin/liftoff liftoff/data/land-50m.geojson liftoff/data/plotly-basic.min.js liftoff/__init__.py; do
   [ -e "$site/$f" ] || fail "not installed: $site/$f"
