@@ -92,3 +92,10 @@ if(BUILD_TESTING)
                    ${PROJECT_BINARY_DIR} ${Python3_EXECUTABLE} ${PROJECT_VERSION})
   set_tests_properties(install.pip PROPERTIES TIMEOUT 300)
 endif()
+
+# report.html in headless Chromium (tests/report/report_pages.sh; docs/plots.md "report.html").
+if(BUILD_TESTING)
+  add_test(NAME report.pages
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/report/report_pages.sh $<TARGET_FILE:liftoff_cli> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(report.pages PROPERTIES TIMEOUT 400)
+endif()

@@ -453,6 +453,46 @@ def _map(traj, result, disp, samples):
 # ---------------------------------------------------------------------------------------------
 # Dispersion
 # ---------------------------------------------------------------------------------------------
+def _impact_map(disp, samples):
+    """One zoomed map per dispersed object (no trajectory): zone, samples, ellipse, nominal point."""
+    figs = []
+    for k, o in enumerate(disp.get("objects", []) or []):
+        obj = o.get("object")
+        if obj not in samples:
+            continue
+        la, lo = samples[obj]
+        ref = float(np.mean(lo))
+        c = COLOURS[(2 + k) % len(COLOURS)]
+        data = []
+        xs, ys = [_unwrap(lo, ref)], [la]
+        for ring in o.get("zone_lat_lon_deg", []) or []:
+            zx = _unwrap([v[1] for v in ring] + [ring[0][1]], ref)
+            zy = [v[0] for v in ring] + [ring[0][0]]
+            xs.append(zx)
+            ys.append(zy)
+            data.append({"type": "scatter", "mode": "lines", "x": _r(zx), "y": _r(zy), "name": "drop zone of %s" % obj,
+                         "fill": "toself", "fillcolor": "rgba(44,160,44,0.12)", "line": {"color": "#2ca02c"}})
+        kk = _stride(len(la), MAX_SAMPLES)
+        data.append({"type": "scatter", "mode": "markers", "x": _r(_unwrap(lo[::kk], ref)), "y": _r(la[::kk]),
+                     "name": "%d impacts" % len(la), "marker": {"size": 3, "color": c, "opacity": 0.5}})
+        ell = (o.get("ellipse") or {}).get("outline_lat_lon_deg") or []
+        if ell:
+            data.append({"type": "scatter", "mode": "lines", "x": _r(_unwrap([v[1] for v in ell], ref)),
+                         "y": _r([v[0] for v in ell]), "name": "%g%% ellipse" % (100 * (o["ellipse"].get("probability") or 0)),
+                         "line": {"color": "#111", "width": 1.2}})
+        nom = o.get("nominal") or {}
+        if "latitude_deg" in nom:
+            data.append({"type": "scatter", "mode": "markers", "x": [_r(float(_unwrap([nom["longitude_deg"]], ref)[0]))],
+                         "y": [_r(nom["latitude_deg"])], "name": "nominal impact",
+                         "marker": {"symbol": "x", "size": 10, "color": "#d62728"}})
+        ext = _extent(np.concatenate([np.asarray(a, float) for a in xs]), np.concatenate([np.asarray(a, float) for a in ys]),
+                      pad=0.15, min_span=0.3)
+        coast = _coastline_trace((ext[0] - 1, ext[1] + 1, ext[2] - 1, ext[3] + 1), ref)
+        figs.append(_fig("impacts-%d" % k, ([coast] if coast else []) + data, _map_layout(ext, "%s impacts" % obj),
+                         height=420))
+    return figs
+
+
 def _dispersion(disp, samples):
     out = ["<h2>Dispersion</h2><p>%s dispersed flights (seed %s), %s failed.</p>" % (
         _esc(disp.get("samples")), _esc(disp.get("seed")), _esc(disp.get("failed_flights", 0)))]
@@ -637,8 +677,10 @@ def build_report(folder):
             notes.append("Coastlines not available (land-50m.geojson not found: make setup).")
         sections.append('<h2 id="map-section">Ground track and range safety</h2>%s<div class="grid">%s</div>' % (
             _divs(mf[:1]), _divs(mf[1:])))
-    elif disp:
-        notes.append("No trajectory.csv here: the map is not drawn.")
+    elif disp:  # a dispersion folder on its own: its impacts, zones and ellipses on a map
+        mf = _impact_map(disp, samples)
+        figs += mf
+        sections.append('<h2 id="map-section">Impacts</h2><div class="grid">%s</div>' % _divs(mf))
     if disp:
         body, hf = _dispersion(disp, samples)
         figs += hf

@@ -40,7 +40,7 @@ chrome() {  # chrome PAGE ARGS...: headless, a fresh profile, every network requ
     --host-resolver-rules="MAP * ~NOTFOUND" --enable-logging=stderr --v=0 --virtual-time-budget=5000 \
     "$@" "file://$work/$page"
 }
-check() {  # check PAGE MIN_CHARTS NEEDS_MAP
+check() {  # check PAGE MIN_CHARTS MAP_ID (the map's element, "-" for none)
   local page=$1 min=$2 map=$3
   step "chromium: $page"
   local size; size=$(stat -c %s "$page")
@@ -51,13 +51,17 @@ check() {  # check PAGE MIN_CHARTS NEEDS_MAP
   local charts; charts=$(grep -o 'class="main-svg"' dom.html | wc -l)
   grep -q 'data-liftoff-charts=' dom.html || fail "$page: the chart script did not run"
   [ "$charts" -ge "$min" ] || fail "$page: $charts charts drawn, expected at least $min"
-  if [ "$map" = 1 ]; then grep -Eq 'id="map" class="[^"]*js-plotly-plot' dom.html || fail "$page: no map drawn"; fi
+  if [ "$map" != - ]; then grep -Eq "id=\"$map\" class=\"[^\"]*js-plotly-plot" dom.html || fail "$page: no map drawn ($map)"; fi
   echo "$page: $size bytes, $charts chart layers"
 }
-check c1/report.html 10 1
-check c3/report.html 14 1
-check disp.html 3 0
-check sw/report.html 3 0
+check c1/report.html 10 map
+check c3/report.html 14 map
+for want in "Table 3 layout" "propellant mass" "Engineering checks" "Prices of the constraints" "Verification" \
+            'id="zone-0"' 'id="zone-1"' 'id="hist-0"' "99% ellipse" "insertion (T+" "coastline"; do
+  grep -qF "$want" c3/report.html || fail "c3/report.html lacks '$want'"
+done
+check disp.html 6 impacts-0
+check sw/report.html 3 -
 step "screenshot of Case III"
 chrome c3/report.html --hide-scrollbars --window-size=1280,5200 --screenshot="$work/c3.png" > /dev/null 2>&1 || fail "screenshot"
 /usr/bin/python3 - "$work/c3.png" <<'PY' || fail "the screenshot is blank"
