@@ -144,6 +144,23 @@ def iip_bounds(result):
 # ---------------------------------------------------------------------------------------------
 # Coastlines (world-atlas TopoJSON)
 # ---------------------------------------------------------------------------------------------
+def limits(result):
+    """The mission's path limits from result.json's constraints: {trajectory column: (limit in the
+    column's unit, label)} for the dynamic pressure, q-alpha and the axial acceleration."""
+    out = {}
+    for c in result.get("constraints", []) or []:
+        name, up = (c.get("name") or "").lower(), c.get("upper")
+        if up is None:
+            continue
+        if "dynamic pressure" in name and "alpha" not in name:
+            out["dynamic_pressure_Pa"] = (float(up), "q limit")
+        elif "q-alpha" in name or "q alpha" in name or "qalpha" in name:
+            out["q_alpha"] = (float(up), "q-alpha limit")
+        elif "axial acceleration" in name:
+            out["axial_acceleration_m_s2"] = (float(up) * (9.80665 if "[g]" in name else 1.0), "axial limit")
+    return out
+
+
 def find_world_atlas(name=None):
     """Path of the land polygons (Natural Earth 1:50m as GeoJSON, land-50m.geojson), or None.
 
@@ -261,6 +278,16 @@ def _profiles(traj, result, title):
                                    plt.Line2D([], [], color="tab:orange", label="yaw (right axis; not shown while vertical)")],
                           loc="center right", fontsize=8)
         plotted["yaw_deg"] = yaw
+    # The mission's limits (dashed red), on the panels of the limited quantities.
+    lim = limits(result)
+    for ax, (_ylabel, series) in zip(axes.flat, panels):
+        for col, scale, _label, _colour in series:
+            if col in lim:
+                v, lab = lim[col]
+                ax.axhline(v * scale, color="tab:red", lw=1.3, ls=(0, (5, 3)), zorder=2)
+                ax.annotate("%s %.3g" % (lab, v * scale), (0.01, v * scale), xycoords=("axes fraction", "data"),
+                            textcoords="offset points", xytext=(2, 3), fontsize=8, color="tab:red")
+    plotted["limits"] = lim
     qt = result.get("max_dynamic_pressure_time_s")
     qmax = result.get("max_dynamic_pressure_Pa")
     if qt is not None and qmax is not None:
@@ -371,8 +398,26 @@ def _map(traj, result, title):
     ax.set_facecolor("#e6f0f8" if data["coastlines"] else "white")
 
     (gt,) = ax.plot(lon, lat, color="tab:blue", lw=2.0, label="ground track", zorder=4)
-    (it,) = ax.plot(ilon, ilat, color="tab:red", lw=1.4, ls="--", label="IIP trace", zorder=4)
+    (it,) = ax.plot(ilon, ilat, color="tab:orange", lw=1.4, ls="--", label="IIP trace", zorder=4)
     ax.plot([lon[0]], [lat[0]], "k^", ms=8, label="launch site", zorder=6)
+    # Time marks on the ground track (every 50 s, 100 s for long flights) and the insertion point.
+    t = traj["time_s"]
+    step = 50.0 if t[-1] < 800 else 100.0
+    # (interpolated in time: a phase boundary repeats its instant in trajectory.csv)
+    order = np.argsort(t, kind="stable")
+    mt = np.arange(step, t[-1], step)
+    mlat, mlon = np.interp(mt, t[order], lat[order]), np.interp(mt, t[order], lon[order])
+    data["time_marks"] = [(float(a), float(b), float(c)) for a, b, c in zip(mt, mlat, mlon)]
+    if mt.size:
+        ax.plot(mlon, mlat, "o", color="tab:blue", ms=3.5, zorder=5)
+        for v, a, b in zip(mt, mlat, mlon):
+            if x0 <= b <= x1 and y0 <= a <= y1:
+                ax.annotate("T+%.0f" % v, (b, a), textcoords="offset points", xytext=(-4, 3),
+                            ha="right", fontsize=7, color="tab:blue", zorder=8)
+    ax.plot([lon[-1]], [lat[-1]], "*", color="k", ms=13, zorder=8,
+            label="insertion (T+%.0f s, %s, %s)" % (t[-1], _lat_fmt(round(float(lat[-1]), 2)),
+                                                    _lon_fmt(round(float(lon[-1]), 2))))
+    data["insertion"] = (float(t[-1]), float(lat[-1]), float(lon[-1]))
     data["ground_track"] = np.asarray(gt.get_xydata())
     iip_xy = np.asarray(it.get_xydata())
     data["iip_trace"] = iip_xy
@@ -407,7 +452,7 @@ def _map(traj, result, title):
             el = o.get("ellipse")
             if el:
                 ring = np.array(el["outline_lat_lon_deg"])
-                ax.plot(_unwrap_lon(ring[:, 1], ref), ring[:, 0], color=colour, lw=1.4, zorder=7,
+                ax.plot(_unwrap_lon(ring[:, 1], ref), ring[:, 0], color=colour, lw=0.9, zorder=7,
                         label="%s: %d %% impact ellipse (%d samples)" % (o["object"], round(100 * el["probability"]),
                                                                        disp.get("samples", 0)))
             data["dispersion"].append({"object": o["object"], "points": int(la.size), "ellipse": el})

@@ -33,6 +33,9 @@ MAX_POINTS = 700          # per trajectory series (the page stays small; the CSV
 MAX_SAMPLES = 1500        # dispersion impacts drawn per object
 G0 = 9.80665
 COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"]
+# One colour per separated object on the maps, none of the ground track's (blue), the IIP trace's
+# (orange), the drop zones' (green) or the keep-outs' (red).
+OBJECT_COLOURS = ["#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f"]
 
 
 class ReportError(ValueError):
@@ -106,6 +109,8 @@ def _fig(fid, data, layout, height=320):
     base = {"margin": {"l": 60, "r": 20, "t": 36, "b": 44}, "height": height, "hovermode": "closest",
             "legend": {"orientation": "h", "y": -0.22}, "font": {"size": 11}}
     base.update(layout)
+    if isinstance(base.get("title"), dict):  # left, clear of plotly's tool bar on the right
+        base["title"] = dict(base["title"], x=0.01, xanchor="left")
     return {"id": fid, "data": data, "layout": base}
 
 
@@ -113,21 +118,9 @@ def _fig(fid, data, layout, height=320):
 # Result sections
 # ---------------------------------------------------------------------------------------------
 def _limits(result):
-    """{trajectory column: (limit in the column's unit, label)} from the constraints' rows."""
-    out = {}
-    for c in result.get("constraints", []) or []:
-        name, up = c.get("name", ""), c.get("upper")
-        if up is None:
-            continue
-        n = name.lower()
-        if "dynamic pressure" in n and "alpha" not in n:
-            out["dynamic_pressure_Pa"] = (float(up), "q limit")
-        elif "q-alpha" in n or "q alpha" in n or "qalpha" in n:
-            out["q_alpha"] = (float(up), "q-alpha limit")
-        elif "axial acceleration" in n:
-            scale = G0 if "[g]" in n else 1.0
-            out["axial_acceleration_m_s2"] = (float(up) * scale, "axial limit")
-    return out
+    """{trajectory column: (limit in the column's unit, label)} (liftoff.plot.limits)."""
+    from .plot import limits
+    return limits(result)
 
 
 def _header(result, kind, folder):
@@ -381,7 +374,7 @@ def _map(traj, result, disp, samples):
 
     def colour(obj):
         if obj not in colour_of:
-            colour_of[obj] = COLOURS[(2 + len(colour_of)) % len(COLOURS)]
+            colour_of[obj] = OBJECT_COLOURS[len(colour_of) % len(OBJECT_COLOURS)]
         return colour_of[obj]
 
     for n, kind, ring in zones:
@@ -401,10 +394,12 @@ def _map(traj, result, disp, samples):
                  "hovertemplate": "%{text}<br>IIP %{y:.3f}°, %{x:.3f}°<extra></extra>"})
     # Time marks every 50 s (100 s for long flights) on the ground track, and the insertion point.
     step = 50.0 if (t[-1] if len(t) else 0) < 800 else 100.0
-    marks = [int(np.argmin(np.abs(t - v))) for v in np.arange(step, t[-1] if len(t) else 0, step)]
-    if marks:
-        data.append({"type": "scatter", "mode": "markers+text", "x": _r(lon[marks]), "y": _r(lat[marks]),
-                     "text": ["T+%.0f" % t[i] for i in marks], "textposition": "top left", "name": "time marks",
+    mt = np.arange(step, t[-1] if len(t) else 0, step)
+    if mt.size:
+        order = np.argsort(t, kind="stable")
+        data.append({"type": "scatter", "mode": "markers+text", "x": _r(np.interp(mt, t[order], lon[order])),
+                     "y": _r(np.interp(mt, t[order], lat[order])), "text": ["T+%.0f" % v for v in mt],
+                     "textposition": "top left", "name": "time marks",
                      "marker": {"color": COLOURS[0], "size": 5}, "textfont": {"size": 9}})
     if len(t):
         data.append({"type": "scatter", "mode": "markers", "x": [_r(float(lon[-1]))], "y": [_r(float(lat[-1]))],
@@ -462,7 +457,7 @@ def _impact_map(disp, samples):
             continue
         la, lo = samples[obj]
         ref = float(np.mean(lo))
-        c = COLOURS[(2 + k) % len(COLOURS)]
+        c = OBJECT_COLOURS[k % len(OBJECT_COLOURS)]
         data = []
         xs, ys = [_unwrap(lo, ref)], [la]
         for ring in o.get("zone_lat_lon_deg", []) or []:

@@ -212,3 +212,24 @@ def test_cli_plot_and_kml(reference_dir, tmp_path):
     ET.parse(os.path.join(out, "f.kml"))
     r = subprocess.run([cli, "plot", str(tmp_path / "missing")], capture_output=True, text=True)
     assert r.returncode == 2 and "missing" in r.stderr
+
+
+def test_plot_limit_lines_time_marks_and_insertion(reference_dir, tmp_path):
+    import shutil
+    d = tmp_path / "r"
+    shutil.copytree(reference_dir, d)
+    summary = d / "summary.json"
+    res = json.loads(summary.read_text())
+    res["constraints"] = [{"name": "max dynamic pressure [Pa]", "lower": None, "upper": 40000.0},
+                          {"name": "max axial acceleration [g]", "lower": None, "upper": 5.0}]
+    summary.write_text(json.dumps(res))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        files = liftoff.plot.plot_result(str(d), str(tmp_path / "p"), formats=("png",))
+    lim = files.data["profiles"]["limits"]
+    assert lim["dynamic_pressure_Pa"][0] == 40000.0
+    assert lim["axial_acceleration_m_s2"][0] == pytest.approx(5 * 9.80665)
+    m = files.data["map"]
+    traj = liftoff.plot.read_trajectory(str(d / "trajectory.csv"))
+    assert m["insertion"][0] == pytest.approx(traj["time_s"][-1])
+    assert [round(v[0]) for v in m["time_marks"][:2]] == [50, 100]
