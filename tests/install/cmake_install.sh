@@ -26,7 +26,7 @@ if grep -rq "$work/staged" "$prefix/lib/pkgconfig" "$prefix/lib/cmake" "$prefix/
 fi
 mkdir "$work/elsewhere" && cd "$work/elsewhere"
 run_case3_plot_kml "$prefix/bin/liftoff" "$prefix/share/liftoff/cases"
-# /usr/bin/python3 finds lib/python3/dist-packages under the prefix /usr; elsewhere PYTHONPATH names it.
+# /usr/bin/python3 finds LIFTOFF_INSTALL_PYTHONDIR under /usr/local and /usr; elsewhere PYTHONPATH names it.
 run_python_sweep "$python" "$prefix/share/liftoff/cases" "$prefix/" "$prefix/$pydir"
 step "C++ consumer with find_package(liftoff)"
 args=()
