@@ -23,13 +23,14 @@ endif
 endif
 
 # Debian packages the build and the tests need (dpkg -s decides what is missing; procps: pgrep and ps in tests/cli/sweep_interrupt.sh;
-# pandas: to_dataframe(); nbclient/nbformat/ipykernel: the example notebook's test; chromium: the report page's test).
+# pandas: to_dataframe(); nbclient/nbformat/ipykernel: the example notebook's test; tqdm: liftoff.sweep(progress=True);
+# chromium: the report page's test).
 PACKAGES := cmake g++ make pkg-config libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev \
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libgtest-dev libgmock-dev \
   libbenchmark-dev libboost-dev pybind11-dev python3-pybind11 python3-dev python3-numpy \
   python3-matplotlib python3-pytest libssl-dev python3-jsonschema python3-setuptools python3-venv \
   python3-pip python3-distributed python3-yaml gcovr ccache procps \
-  python3-pandas python3-nbclient python3-nbformat python3-ipykernel chromium
+  python3-pandas python3-nbclient python3-nbformat python3-ipykernel python3-tqdm chromium
 
 .PHONY: setup build run test bench sanitize fuzz coverage clean robustness
 

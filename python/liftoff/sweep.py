@@ -120,9 +120,36 @@ class _Inline:
         return f
 
 
-def sweep(mission, grid, executor=None, solver=None, max_iterations=0):
+class _Progress:
+    """progress=True: a tqdm bar (Debian's python3-tqdm; tqdm.auto draws a widget in a notebook),
+    else one line per point on stderr."""
+
+    def __init__(self, total):
+        self.bar = None
+        try:
+            from tqdm.auto import tqdm
+            self.bar = tqdm(total=total, desc="liftoff sweep", unit="point")
+        except ImportError:
+            self.total, self.done = total, 0
+
+    def point(self, values, status):
+        if self.bar is not None:
+            self.bar.set_postfix_str("%s %s" % (values, status), refresh=False)
+            self.bar.update(1)
+        else:
+            import sys
+            self.done += 1
+            print("liftoff sweep: %d/%d %s %s" % (self.done, self.total, values, status), file=sys.stderr, flush=True)
+
+    def close(self):
+        if self.bar is not None:
+            self.bar.close()
+
+
+def sweep(mission, grid, executor=None, solver=None, max_iterations=0, progress=False):
     """Solve `mission` at every point of `grid` (dict KEY -> list of values); one SweepPoint per
-    point, in grid order. Bad keys or values raise InputError before anything is solved."""
+    point, in grid order (a SweepResult: a list with to_dataframe()). Bad keys or values raise
+    InputError before anything is solved. progress=True shows a progress bar (tqdm) as points finish."""
     from liftoff import _data, _trade
     if _data.land_file():
         _trade._set_default_land_data(_data.land_file())
@@ -156,14 +183,21 @@ def sweep(mission, grid, executor=None, solver=None, max_iterations=0):
         return executor.submit(_solve_task, text, file_name, keys, values_of(i), warm, solver or "", int(max_iterations))
 
     executor = executor or _Inline()
-    pending = {submit(i): i for i in range(n) if parent[i] < 0}
-    while pending:
-        done, _ = _cf.wait(list(pending), return_when=_cf.FIRST_COMPLETED)
-        for f in sorted(done, key=lambda f: pending[f]):
-            i = pending.pop(f)
-            raw[i] = f.result()
-            for c in children[i]:
-                pending[submit(c)] = c
+    bar = _Progress(n) if progress else None
+    try:
+        pending = {submit(i): i for i in range(n) if parent[i] < 0}
+        while pending:
+            done, _ = _cf.wait(list(pending), return_when=_cf.FIRST_COMPLETED)
+            for f in sorted(done, key=lambda f: pending[f]):
+                i = pending.pop(f)
+                raw[i] = f.result()
+                if bar is not None:
+                    bar.point(dict(zip(keys, values_of(i))), raw[i]["status"])
+                for c in children[i]:
+                    pending[submit(c)] = c
+    finally:
+        if bar is not None:
+            bar.close()
 
     points = []
     for i, r in enumerate(raw):

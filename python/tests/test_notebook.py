@@ -38,3 +38,9 @@ def test_short_forms(tmp_path):
     assert "liftoff mission" in m._repr_html_() and len(repr(m)) < 2000
     with pytest.raises(liftoff.InputError):
         liftoff.read_impacts(str(tmp_path))
+
+
+def test_sweep_progress(capsys):
+    points = liftoff.sweep(os.path.join(SOURCE, "cases", "kslv2-case1.yaml"), {"vehicle.payload_mass_kg": [3000]},
+                           progress=True)
+    assert len(points) == 1 and "liftoff sweep" in capsys.readouterr().err

@@ -33,6 +33,13 @@ mkdir empty; set +e; "$liftoff" report empty > r.log 2>&1; rc=$?; set -e
 [ $rc -eq 2 ] || { cat r.log; fail "report of an empty folder: exit $rc, expected 2"; }
 [ ! -e empty/report.html ] || fail "a refused report left a file"
 
+step "liftoff plot on the sweep and dispersion folders"
+"$liftoff" plot sw --out sw-plots > r.log 2>&1 || { cat r.log; fail "plot of a sweep folder"; }
+[ -s sw-plots/sweep_vehicle_payload_mass_kg.png ] || fail "plot of a sweep folder drew no sweep_*.png"
+"$liftoff" plot c3/dispersion --out disp-plots > r.log 2>&1 || { cat r.log; fail "plot of a dispersion folder"; }
+[ -s disp-plots/dispersion.png ] || fail "plot of a dispersion folder drew no dispersion.png"
+if grep -qi "coastline" r.log; then cat r.log; fail "the dispersion maps have no coastlines"; fi
+
 chrome() {  # chrome PAGE ARGS...: headless, a fresh profile, every network request refused
   local page=$1; shift
   timeout 120 chromium --headless=new --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run \
