@@ -494,6 +494,69 @@ def _map(traj, result, title):
     return fig, data
 
 
+def _drop_zone_list(result, disp):
+    """[(object, ring)] of the drop zones (not the keep-outs) of a result and its dispersion."""
+    return [(name.replace("drop zone of ", ""), ring) for name, kind, ring in _zones(result, disp) if kind != "keep-out"]
+
+
+def _drop_zones(traj, result, title):
+    """One zoomed panel per drop zone: the zone, the object's impact point, its dispersed impacts
+    and ellipse (when a dispersion is beside the result) and the coastlines."""
+    disp, samples = read_dispersion(result.get("_dir", "")) if result.get("_dir") else (None, {})
+    zones = _drop_zone_list(result, disp)
+    impacts = {p.get("object"): p for p in result.get("impact_points", []) or [] if "latitude_deg" in p}
+    ellipses = {o.get("object"): (o.get("ellipse") or {}) for o in (disp or {}).get("objects", []) or []}
+    atlas = find_world_atlas()
+    land = read_land(atlas) if atlas else []
+    fig, axes = plt.subplots(1, len(zones), figsize=(5.0 * len(zones), 5.2), squeeze=False)
+    data = {"panels": []}
+    for j, (ax, (obj, ring)) in enumerate(zip(axes.flat, zones)):
+        colour = _EVENT_COLOURS[j % len(_EVENT_COLOURS)]
+        ref = float(np.mean([v[1] for v in ring]))
+        zx = _unwrap_lon([v[1] for v in ring] + [ring[0][1]], ref)
+        zy = [v[0] for v in ring] + [ring[0][0]]
+        ax.fill(zx, zy, facecolor="#2ca02c22", edgecolor="darkgreen", lw=1.4, label="drop zone", zorder=2)
+        xs, ys = [np.asarray(zx, float)], [np.asarray(zy, float)]
+        if obj in samples:
+            la, lo = samples[obj]
+            ax.plot(_unwrap_lon(lo, ref), la, ".", ms=2.5, color=colour, alpha=0.45, zorder=3,
+                    label="%d dispersed impacts" % la.size)
+        ell = ellipses.get(obj, {}).get("outline_lat_lon_deg") or []
+        if ell:
+            ex = _unwrap_lon([v[1] for v in ell], ref)
+            ey = [v[0] for v in ell]
+            ax.plot(ex, ey, color="k", lw=0.9, zorder=4,
+                    label="%g %% ellipse" % round(100 * (ellipses[obj].get("probability") or 0)))
+            xs.append(np.asarray(ex, float))
+            ys.append(np.asarray(ey, float))
+        if obj in impacts:
+            p = impacts[obj]
+            px = float(_unwrap_lon(p["longitude_deg"], ref))
+            ax.plot([px], [p["latitude_deg"]], "X", color=colour, mec="k", ms=10, zorder=5, label="impact of %s" % obj)
+            xs.append(np.array([px]))
+            ys.append(np.array([p["latitude_deg"]]))
+        x, y = np.concatenate(xs), np.concatenate(ys)
+        pad = max(0.15, 0.12 * max(np.ptp(x), np.ptp(y)))
+        x0, x1, y0, y1 = x.min() - pad, x.max() + pad, y.min() - pad, y.max() + pad
+        for r in land:
+            rx = _unwrap_lon(r[:, 0], ref)
+            if rx.max() >= x0 and rx.min() <= x1 and r[:, 1].max() >= y0 and r[:, 1].min() <= y1:
+                ax.plot(rx, r[:, 1], color="#7a6f5a", lw=0.6, zorder=1)
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+        ax.set_aspect(1.0 / max(0.2, math.cos(math.radians(0.5 * (y0 + y1)))))
+        ax.xaxis.set_major_formatter(FuncFormatter(_lon_fmt))
+        ax.yaxis.set_major_formatter(FuncFormatter(_lat_fmt))
+        ax.grid(True, alpha=0.3)
+        ax.xaxis.set_major_locator(MaxNLocator(nbins=4))
+        ax.set_title("drop zone of %s" % obj, fontsize=10)
+        ax.legend(fontsize=7, loc="best")
+        data["panels"].append({"object": obj, "extent": (x0, x1, y0, y1), "samples": int(samples[obj][0].size)
+                               if obj in samples else 0})
+    fig.suptitle(title, fontsize=11)
+    return fig, data
+
+
 def plot_result(result_dir, out_dir=None, formats=("png",), progress=None, jobs=1):
     """Draw the pictures of a result directory (trajectory.csv + result.json or summary.json).
 
@@ -504,7 +567,9 @@ def plot_result(result_dir, out_dir=None, formats=("png",), progress=None, jobs=
                             phase boundaries and events;
       altitude_downrange.*  altitude against the great-circle downrange from the launch site;
       map.*                 ground track, IIP trace, impact points of the separated objects, IIP
-                            bounds of the mission, coastlines (world-atlas), zoomed to the flight.
+                            bounds of the mission, coastlines (world-atlas), zoomed to the flight;
+      drop_zones.*          (with drop zones) one zoomed panel per zone: the zone, the object's
+                            impact point, its dispersed impacts and ellipse, coastlines.
     Returns a PlotFiles: the list of written paths, with ``.data`` = {'profiles': {column: array},
     'altitude_downrange': {...}, 'map': {'iip_latitude_deg', 'iip_longitude_deg', 'impact_points',
     'iip_bounds', 'ground_track', 'coastlines', 'extent'}} holding the data actually plotted.
@@ -524,6 +589,8 @@ def plot_result(result_dir, out_dir=None, formats=("png",), progress=None, jobs=
     title = result.get("mission") or os.path.basename(os.path.normpath(result_dir))
     files = PlotFiles()
     figures = (("profiles", _profiles), ("altitude_downrange", _altitude_downrange), ("map", _map))
+    if _drop_zone_list(result, read_dispersion(result_dir)[0]):  # a zoomed panel per drop zone
+        figures += (("drop_zones", _drop_zones),)
     # jobs=2: the map and the altitude plot are drawn in a forked child while this process draws
     # the profiles (about half of the work); the child's data is then not in files.data.
     child = os.fork() if jobs > 1 and hasattr(os, "fork") else None

@@ -233,3 +233,24 @@ def test_plot_limit_lines_time_marks_and_insertion(reference_dir, tmp_path):
     traj = liftoff.plot.read_trajectory(str(d / "trajectory.csv"))
     assert m["insertion"][0] == pytest.approx(traj["time_s"][-1])
     assert [round(v[0]) for v in m["time_marks"][:2]] == [50, 100]
+
+
+
+def test_plot_drop_zone_panels(reference_dir, tmp_path):
+    import shutil
+    d = tmp_path / "r"
+    shutil.copytree(reference_dir, d)
+    summary = d / "summary.json"
+    res = json.loads(summary.read_text())
+    ip = res["impact_points"][0]
+    la, lo = ip["latitude_deg"], ip["longitude_deg"]
+    ring = [[la - 1, lo - 1], [la - 1, lo + 1], [la + 1, lo + 1], [la + 1, lo - 1]]
+    res["zones"] = [{"name": "drop zone of %s" % ip["object"], "kind": "drop zone", "outline_lat_lon_deg": [ring]}]
+    summary.write_text(json.dumps(res))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        files = liftoff.plot.plot_result(str(d), str(tmp_path / "p"), formats=("png",))
+    assert str(tmp_path / "p" / "drop_zones.png") in files
+    (panel,) = files.data["drop_zones"]["panels"]
+    x0, x1, y0, y1 = panel["extent"]
+    assert panel["object"] == ip["object"] and y0 < la - 1 and y1 > la + 1
