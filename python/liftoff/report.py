@@ -448,14 +448,19 @@ def _map(traj, result, disp, samples):
 # ---------------------------------------------------------------------------------------------
 # Dispersion
 # ---------------------------------------------------------------------------------------------
+def _sampled_objects(disp, samples):
+    """(index, object entry, name, latitudes, longitudes) of each dispersed object with impact samples."""
+    for k, o in enumerate(disp.get("objects", []) or []):
+        obj = o.get("object")
+        if obj in samples:
+            la, lo = samples[obj]
+            yield k, o, obj, la, lo
+
+
 def _impact_map(disp, samples):
     """One zoomed map per dispersed object (no trajectory): zone, samples, ellipse, nominal point."""
     figs = []
-    for k, o in enumerate(disp.get("objects", []) or []):
-        obj = o.get("object")
-        if obj not in samples:
-            continue
-        la, lo = samples[obj]
+    for k, o, obj, la, lo in _sampled_objects(disp, samples):
         ref = float(np.mean(lo))
         c = OBJECT_COLOURS[k % len(OBJECT_COLOURS)]
         data = []
@@ -509,11 +514,7 @@ def _dispersion(disp, samples):
                           [(c.get("check"), ("yes", "ok") if c.get("holds") else ("no", "bad"),
                             _fmt(c.get("min_margin_m"), "m"), _fmt(c.get("time_s"), "s")) for c in nrs], "num"))
     figs = []
-    for k, o in enumerate(disp.get("objects", []) or []):
-        obj = o.get("object")
-        if obj not in samples:
-            continue
-        la, lo = samples[obj]
+    for k, o, obj, la, lo in _sampled_objects(disp, samples):
         m = o.get("nominal") or o.get("mean") or {"latitude_deg": float(np.mean(la)), "longitude_deg": float(np.mean(lo))}
         north = (la - m["latitude_deg"]) * 111.195
         east = (_unwrap(lo, m["longitude_deg"]) - m["longitude_deg"]) * 111.195 * math.cos(math.radians(m["latitude_deg"]))
