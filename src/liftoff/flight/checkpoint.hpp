@@ -4,12 +4,13 @@
 // (SimulationOptions::save / resume). The first guess's nested searches vary the upper stages'
 // steering only: the first stage, most of a flight's RK4 steps, is flown once instead of some
 // hundred times, with bit-identical results (the same arithmetic from the same state).
-#include <vector>
-
-#include "liftoff/flight/dynamics.hpp"
 #include "liftoff/flight/flight_inputs.hpp"
 #include "liftoff/flight/records.hpp"
-#include "liftoff/flight/steering.hpp"
+#include "liftoff/flight/vehicle_state.hpp"
+
+namespace liftoff {
+struct Mission;
+}
 
 namespace liftoff::flight {
 
@@ -19,12 +20,7 @@ struct FlightCheckpoint {
   bool kept = false;                 // the saving flight reached that phase
   FlightInputs<double> inputs;       // of the saving flight (a resumed one must agree before `phase`)
   FlightResult<double> result;       // what the flight had recorded up to the phase
-  State<double> y;                   // r, v and the loss integrals
-  double mass_kg = 0.0, time_s = 0.0;
-  std::vector<double> consumed_kg;   // per element (per unit)
-  std::vector<bool> attached;
-  bool fairing_attached = false;
-  Handover<double> last;             // the attitude handed to the phase
+  VehicleState<double> state;        // the vehicle at the start of the phase
 };
 
 // Whether a flight of `mission` with `inputs` may resume from `c`: the same mission object, the same
