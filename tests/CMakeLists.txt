@@ -31,6 +31,15 @@ if(Python3_Interpreter_FOUND)
            ${CMAKE_CURRENT_SOURCE_DIR}/layering/flight_on_nothing.txt ${PROJECT_SOURCE_DIR}/src/liftoff)
   set_tests_properties(layering.detects PROPERTIES WILL_FAIL TRUE)
 endif()
+# No function in src/ longer than 100 lines (issue 25; a brace counter, tests/function_length/check_function_length.py).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME function_length COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/function_length/check_function_length.py
+           --limit 100 ${PROJECT_SOURCE_DIR}/src)
+  # The check itself can fail: a fixture with a 101-line function must be refused.
+  add_test(NAME function_length.detects COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/function_length/check_function_length.py
+           --limit 100 ${CMAKE_CURRENT_SOURCE_DIR}/function_length/too_long.cpp.txt)
+  set_tests_properties(function_length.detects PROPERTIES WILL_FAIL TRUE)
+endif()
 # liftoff compare on every launcher (issue 16): a converged sequential design is never lighter than the
 # simultaneous one; a failure names iteration, step and cause. Only with `ctest -C launchers -L launchers`.
 add_test(NAME launchers.compare CONFIGURATIONS launchers

@@ -138,6 +138,55 @@ double target_altitude(const PosedMission& m) {
   return 200e3;
 }
 
+// A dynamic-pressure limit: no steeper a kick than the one whose flight meets it (g.pitch_over_end_rad
+// eased towards kMaxPitchOverEnd when its flight exceeds q_limit_Pa).
+void ease_for_dynamic_pressure(Mission& head, const Plan& pl, const Timeline& tl, double yaw, double q_limit_Pa, FirstGuess& g) {
+  auto q_margin = [&](double theta_k) {  // increasing in theta_k (a gentler kick flies higher, thinner air)
+    set_pitch_over(head, pl, tl, theta_k, yaw);
+    const auto f = flight::simulate(head, flight::nominal_inputs(head));
+    if (!f.ok()) return -1.0;
+    double q_max = 0.0;
+    for (const auto& smp : f.samples) q_max = std::max(q_max, smp.dynamic_pressure_Pa);
+    return q_limit_Pa - q_max;
+  };
+  if (q_margin(g.pitch_over_end_rad) < 0.0) {
+    if (auto th = find_root(q_margin, g.pitch_over_end_rad, kMaxPitchOverEnd, 1e-3 * kDeg)) g.pitch_over_end_rad = *th;
+    else g.pitch_over_end_rad = kMaxPitchOverEnd;
+    g.note += "pitch-over eased to meet the dynamic-pressure limit; ";
+  }
+}
+
+// 1. of fill_initial_steering: the pitch-over whose flight up to the hand-over ends at the aimed
+// flight-path angle (eased for a dynamic-pressure limit); sets g.pitch_over_end_rad in m.
+void search_pitch_over(PosedMission& m, const Plan& pl, const Timeline& tl, const LaunchAzimuth& az, double aim_rad,
+                       const flight::SimulationOptions& quick, FirstGuess& g) {
+  Mission head = m;
+  head.phases.resize(pl.handover + 1);
+  auto gamma_excess = [&](double theta_k) {  // increasing in theta_k (a steeper kick flies flatter)
+    set_pitch_over(head, pl, tl, theta_k, az.relative_rad);
+    const auto f = flight::simulate(head, flight::nominal_inputs(head), quick);
+    if (!f.ok()) return -kPi;
+    return flight_path_angle(f.final) - aim_rad;
+  };
+  if (auto th = find_root(gamma_excess, kMinPitchOverEnd, kMaxPitchOverEnd, 1e-3 * kDeg)) {
+    g.pitch_over_end_rad = *th;
+    g.searched = true;
+  } else if (gamma_excess(kMaxPitchOverEnd) < 0.0) {
+    // Even the gentlest kick flies flatter than aimed (a slow, heavy stack): take the gentlest.
+    g.pitch_over_end_rad = kMaxPitchOverEnd;
+    g.searched = true;
+    g.note += "the gentlest pitch-over flies flatter than aimed; ";
+  } else {
+    g.note += "pitch-over search did not bracket the aimed flight-path angle; ";
+  }
+  if (const auto q_limit = m.problem.max_dynamic_pressure_Pa)
+    ease_for_dynamic_pressure(head, pl, tl, az.relative_rad, *q_limit, g);
+  set_pitch_over(m, pl, tl, g.pitch_over_end_rad, az.relative_rad);
+  set_pitch_over(head, pl, tl, g.pitch_over_end_rad, az.relative_rad);
+  const auto f = flight::simulate(head, flight::nominal_inputs(head), quick);
+  if (f.ok()) g.turn_end_flight_path_rad = flight_path_angle(f.final);
+}
+
 }  // namespace
 
 LaunchAzimuth launch_azimuth(const PosedMission& m) {
@@ -180,47 +229,7 @@ FirstGuess fill_initial_steering(PosedMission& m) {
     g.searched = false;
     bool upper_ok = true;
     // 1. The pitch-over: the flight up to the hand-over ends at the aimed flight-path angle.
-    if (!pl.pitch_over.empty() && pl.handover >= 0) {
-      Mission head = m;
-      head.phases.resize(pl.handover + 1);
-      auto gamma_excess = [&](double theta_k) {  // increasing in theta_k (a steeper kick flies flatter)
-        set_pitch_over(head, pl, tl, theta_k, az.relative_rad);
-        const auto f = flight::simulate(head, flight::nominal_inputs(head), quick);
-        if (!f.ok()) return -kPi;
-        return flight_path_angle(f.final) - aim_rad;
-      };
-      if (auto th = find_root(gamma_excess, kMinPitchOverEnd, kMaxPitchOverEnd, 1e-3 * kDeg)) {
-        g.pitch_over_end_rad = *th;
-        g.searched = true;
-      } else if (gamma_excess(kMaxPitchOverEnd) < 0.0) {
-        // Even the gentlest kick flies flatter than aimed (a slow, heavy stack): take the gentlest.
-        g.pitch_over_end_rad = kMaxPitchOverEnd;
-        g.searched = true;
-        g.note += "the gentlest pitch-over flies flatter than aimed; ";
-      } else {
-        g.note += "pitch-over search did not bracket the aimed flight-path angle; ";
-      }
-      // A dynamic-pressure limit: no steeper a kick than the one whose flight meets it.
-      if (const auto q_limit = m.problem.max_dynamic_pressure_Pa) {
-        auto q_margin = [&](double theta_k) {  // increasing in theta_k (a gentler kick flies higher, thinner air)
-          set_pitch_over(head, pl, tl, theta_k, az.relative_rad);
-          const auto f = flight::simulate(head, flight::nominal_inputs(head));
-          if (!f.ok()) return -1.0;
-          double q_max = 0.0;
-          for (const auto& smp : f.samples) q_max = std::max(q_max, smp.dynamic_pressure_Pa);
-          return *q_limit - q_max;
-        };
-        if (q_margin(g.pitch_over_end_rad) < 0.0) {
-          if (auto th = find_root(q_margin, g.pitch_over_end_rad, kMaxPitchOverEnd, 1e-3 * kDeg)) g.pitch_over_end_rad = *th;
-          else g.pitch_over_end_rad = kMaxPitchOverEnd;
-          g.note += "pitch-over eased to meet the dynamic-pressure limit; ";
-        }
-      }
-      set_pitch_over(m, pl, tl, g.pitch_over_end_rad, az.relative_rad);
-      set_pitch_over(head, pl, tl, g.pitch_over_end_rad, az.relative_rad);
-      const auto f = flight::simulate(head, flight::nominal_inputs(head), quick);
-      if (f.ok()) g.turn_end_flight_path_rad = flight_path_angle(f.final);
-    }
+    if (!pl.pitch_over.empty() && pl.handover >= 0) search_pitch_over(m, pl, tl, az, aim_rad, quick, g);
     // 2. The upper stages: the linear-tangent law whose flight ends at the target altitude (theta_0,
     // inner search) flying level (theta_f, outer search), so that the guess does not insert falling.
     if (!pl.upper.empty()) {

@@ -71,20 +71,12 @@ double attitude_angle_rad(double p1, double y1, double p2, double y2) {
   return 2.0 * std::asin(std::min(1.0, 0.5 * chord));
 }
 
-std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<double>& f, const Mission& m,
-                                                 const DeclaredLimits& spec) {
-  std::vector<EngineeringCheck> out;
-  // A flight that hit the ground ends with samples below it, where the air is the model's
-  // extrapolation: their q, q-alpha and g describe no point of a flight (issue 23). Left out.
-  std::vector<flight::StepSample<double>> above;
-  if (f.status == flight::FlightStatus::ground_impact) {
-    above = f.samples;
-    while (!above.empty() && above.back().altitude_m < flight::ground_altitude_m(m)) above.pop_back();
-  }
-  const auto& samples = f.status == flight::FlightStatus::ground_impact ? above : f.samples;
-  if (samples.empty()) return out;
+namespace {
 
-  // Thrust-to-weight at lift-off and at the ignition of every element that starts burning later.
+using Samples = std::vector<flight::StepSample<double>>;
+
+// Thrust-to-weight at lift-off and at the ignition of every element that starts burning later.
+void add_thrust_to_weight(std::vector<EngineeringCheck>& out, const Samples& samples, const flight::FlightResult<double>& f, const Mission& m) {
   std::vector<bool> lit(m.vehicle.elements.size(), false);
   for (std::size_t p = 0; p < m.phases.size() && p < f.phases.size(); ++p) {
     std::vector<std::string> new_names;
@@ -104,8 +96,10 @@ std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<doub
                          kMinUpperThrustToWeight, std::nullopt, "our screening value: below 0.3 gravity losses dominate"));
     }
   }
+}
 
-  // Path maxima.
+// Path maxima: dynamic pressure, q-alpha, axial acceleration.
+void add_path_maxima(std::vector<EngineeringCheck>& out, const Samples& samples, const DeclaredLimits& spec) {
   const auto by = [&](auto key) {
     return *std::max_element(samples.begin(), samples.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
   };
@@ -128,7 +122,10 @@ std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<doub
                                       "Falcon User's Guide (2021), Fig. 4-1: axial design load factor +6 g");
     out.push_back(make("max axial acceleration", s.axial_acceleration_m_s2 / kG0, "g", s.time_s, std::nullopt, hi, basis));
   }
+}
 
+// The attitude steps and rates.
+void add_attitude(std::vector<EngineeringCheck>& out, const Samples& samples, const DeclaredLimits& spec) {
   // Attitude: the largest step where one phase hands over to the next (same instant, same place),
   // and the largest rate between consecutive samples of one phase. Coasting samples (no thrust)
   // do not count: the attitude of an unpowered vehicle steers nothing.
@@ -141,8 +138,10 @@ std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<doub
                                       "our screening value (flown ascents pitch at about 1 deg/s)");
     out.push_back(make("largest attitude rate", rate / kDeg, "deg/s", rate_t, std::nullopt, hi, basis));
   }
+}
 
-  // The throttle range flown in every phase with throttle nodes, against the engines' range.
+// The throttle range flown in every phase with throttle nodes, against the engines' range.
+void add_throttle_ranges(std::vector<EngineeringCheck>& out, const Samples& samples, const Mission& m) {
   for (std::size_t p = 0; p < m.phases.size(); ++p) {
     if (!m.phases[p].throttle.given()) continue;
     const vehicle::ThrottleRange r = flight::phase_throttle_range(m, m.phases[p]);
@@ -158,8 +157,10 @@ std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<doub
     out.push_back(make(fmt::format("lowest throttle in {}", m.phases[p].name), lo->throttle, "-", lo->time_s, r.min, r.max, basis));
     out.push_back(make(fmt::format("highest throttle in {}", m.phases[p].name), hi->throttle, "-", hi->time_s, r.min, r.max, basis));
   }
+}
 
-  // Free-molecular heat flux 0.5 rho v^3 at fairing jettison (v relative to the air).
+// Free-molecular heat flux 0.5 rho v^3 at fairing jettison (v relative to the air).
+void add_fairing_heat_flux(std::vector<EngineeringCheck>& out, const flight::FlightResult<double>& f, const Mission& m, const DeclaredLimits& spec) {
   for (const auto& ev : f.events) {
     if (!ev.is_fairing) continue;
     const auto& s = ev.state;
@@ -172,6 +173,28 @@ std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<doub
     out.push_back(make("heat flux at fairing jettison", 0.5 * rho * v_rel * v_rel * v_rel, "W/m^2", s.time_s,
                        std::nullopt, hi, basis));
   }
+}
+
+}  // namespace
+
+std::vector<EngineeringCheck> engineering_checks(const flight::FlightResult<double>& f, const Mission& m,
+                                                 const DeclaredLimits& spec) {
+  std::vector<EngineeringCheck> out;
+  // A flight that hit the ground ends with samples below it, where the air is the model's
+  // extrapolation: their q, q-alpha and g describe no point of a flight (issue 23). Left out.
+  std::vector<flight::StepSample<double>> above;
+  if (f.status == flight::FlightStatus::ground_impact) {
+    above = f.samples;
+    while (!above.empty() && above.back().altitude_m < flight::ground_altitude_m(m)) above.pop_back();
+  }
+  const auto& samples = f.status == flight::FlightStatus::ground_impact ? above : f.samples;
+  if (samples.empty()) return out;
+
+  add_thrust_to_weight(out, samples, f, m);
+  add_path_maxima(out, samples, spec);
+  add_attitude(out, samples, spec);
+  add_throttle_ranges(out, samples, m);
+  add_fairing_heat_flux(out, f, m, spec);
   return out;
 }
 

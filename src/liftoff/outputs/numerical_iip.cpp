@@ -39,58 +39,46 @@ ExtraAcceleration fall_drag(const vehicle::DragTable& drag, double area_over_mas
   };
 }
 
-std::optional<ImpactPoint<double>> numerical_iip(const Vec3d& r_eci, const Vec3d& v_eci,
-                                                 double time_s, const earth::EarthModel& earth,
-                                                 const NumericalIipOptions& options) {
-  const double h_impact = options.impact_altitude_m;
-  // Geodetic altitude does not depend on longitude, so ECI coordinates can be used directly.
-  auto altitude = [&](const State& x) {
-    return earth::geodetic_from_ecef(position(x), earth).altitude_m - h_impact;
-  };
+namespace {
 
-  State x0 = {r_eci.x(), r_eci.y(), r_eci.z(), v_eci.x(), v_eci.y(), v_eci.z()};
-  if (!(altitude(x0) > 0.0)) return std::nullopt;
+// The time to look for an impact: two orbital periods of a bound state, else a day [s].
+double search_time_s(const Vec3d& r_eci, const Vec3d& v_eci, const earth::EarthModel& earth, double given_s) {
+  if (given_s > 0.0) return given_s;
+  const double energy = 0.5 * v_eci.squaredNorm() - earth.gm_m3_s2 / r_eci.norm();
+  if (!(energy < 0.0)) return 86400.0;
+  const double a = -earth.gm_m3_s2 / (2.0 * energy);
+  return 2.0 * 2.0 * constants::pi * std::sqrt(a * a * a / earth.gm_m3_s2);
+}
 
-  double max_time = options.max_time_s;
-  if (!(max_time > 0.0)) {
-    const double energy = 0.5 * v_eci.squaredNorm() - earth.gm_m3_s2 / r_eci.norm();
-    if (energy < 0.0) {
-      const double a = -earth.gm_m3_s2 / (2.0 * energy);
-      max_time = 2.0 * 2.0 * constants::pi * std::sqrt(a * a * a / earth.gm_m3_s2);
-    } else {
-      max_time = 86400.0;
-    }
-  }
+// The last dense-output step before the ground: its start state, the altitude there and the central
+// angle flown up to it. Null: no impact within max_time_s, or the state stopped being finite.
+struct LastStep {
+  State x_old;
+  double g_old = 0.0;
+  double central_angle_rad = 0.0;
+};
 
-  // tau: time since the given state; t = time_s + tau is the time since lift-off.
-  auto rhs = [&](const State& x, State& dxdt, double tau) {
-    const Vec3d r = position(x);
-    Vec3d a = earth::gravity_acceleration(r, earth);
-    if (options.extra_acceleration) a += options.extra_acceleration(r, velocity(x), time_s + tau);
-    dxdt = {x[3], x[4], x[5], a.x(), a.y(), a.z()};
-  };
-
-  const double abs_tol = options.absolute_tolerance, rel_tol = options.relative_tolerance;
-  auto dense = odeint::make_dense_output(abs_tol, rel_tol, options.max_step_s, Stepper());
-  dense.initialize(x0, 0.0, 1.0);
-
-  double central_angle = 0.0;
-  State x_old = x0;
-  double g_old = altitude(x0);
+template <class Dense, class Rhs, class Altitude>
+std::optional<LastStep> step_to_ground(Dense& dense, const Rhs& rhs, const Altitude& altitude, const State& x0,
+                                       double max_time_s) {
+  LastStep s{x0, altitude(x0), 0.0};
   for (;;) {
-    if (dense.current_time() >= max_time) return std::nullopt;
+    if (dense.current_time() >= max_time_s) return std::nullopt;
     dense.do_step(rhs);
     const State& x_new = dense.current_state();
     for (double c : x_new)
       if (!std::isfinite(c)) return std::nullopt;
     const double g_new = altitude(x_new);
-    if (g_new <= 0.0) break;
-    central_angle += angle_between(position(x_old), position(x_new));
-    x_old = x_new;
-    g_old = g_new;
+    if (g_new <= 0.0) return s;
+    s.central_angle_rad += angle_between(position(s.x_old), position(x_new));
+    s.x_old = x_new;
+    s.g_old = g_new;
   }
+}
 
-  // The crossing lies in [t_a, t_b] (g_a > 0 >= g_b): Illinois regula falsi on the dense output.
+// The crossing lies in [t_a, t_b] (g_a > 0 >= g_b): Illinois regula falsi on the dense output.
+template <class Dense, class Altitude>
+double crossing_time(Dense& dense, const Altitude& altitude, double g_old) {
   double t_a = dense.previous_time(), t_b = dense.current_time();
   double g_a = g_old, g_b = altitude(dense.current_state());
   State x_tmp;
@@ -117,11 +105,57 @@ std::optional<ImpactPoint<double>> numerical_iip(const Vec3d& r_eci, const Vec3d
     }
     if (std::abs(g_c) < 1e-6) break;  // [m]
   }
-  const double t_hit = std::abs(g_a) < std::abs(g_b) ? t_a : t_b;
+  return std::abs(g_a) < std::abs(g_b) ? t_a : t_b;
+}
+
+// The impact point from the state at the crossing (t: since lift-off).
+ImpactPoint<double> impact_point(const Vec3d& r_hit, double tau_hit, double time_s, double central_angle_rad,
+                                 const earth::EarthModel& earth) {
+  const double t_abs = time_s + tau_hit;
+  const Vec3d r_ecef = earth::ecef_from_eci(r_hit, t_abs, earth);
+  const auto geo = earth::geodetic_from_ecef(r_ecef, earth);
+  ImpactPoint<double> p;
+  p.latitude_rad = geo.latitude_rad;
+  p.longitude_rad = detail::wrap_pi(geo.longitude_rad);
+  p.time_to_impact_s = tau_hit;
+  p.central_angle_rad = central_angle_rad;
+  p.u_impact_eci = r_hit / r_hit.norm();
+  return p;
+}
+
+}  // namespace
+
+std::optional<ImpactPoint<double>> numerical_iip(const Vec3d& r_eci, const Vec3d& v_eci,
+                                                 double time_s, const earth::EarthModel& earth,
+                                                 const NumericalIipOptions& options) {
+  const double h_impact = options.impact_altitude_m;
+  // Geodetic altitude does not depend on longitude, so ECI coordinates can be used directly.
+  auto altitude = [&](const State& x) {
+    return earth::geodetic_from_ecef(position(x), earth).altitude_m - h_impact;
+  };
+
+  State x0 = {r_eci.x(), r_eci.y(), r_eci.z(), v_eci.x(), v_eci.y(), v_eci.z()};
+  if (!(altitude(x0) > 0.0)) return std::nullopt;
+  const double max_time = search_time_s(r_eci, v_eci, earth, options.max_time_s);
+
+  // tau: time since the given state; t = time_s + tau is the time since lift-off.
+  auto rhs = [&](const State& x, State& dxdt, double tau) {
+    const Vec3d r = position(x);
+    Vec3d a = earth::gravity_acceleration(r, earth);
+    if (options.extra_acceleration) a += options.extra_acceleration(r, velocity(x), time_s + tau);
+    dxdt = {x[3], x[4], x[5], a.x(), a.y(), a.z()};
+  };
+
+  const double abs_tol = options.absolute_tolerance, rel_tol = options.relative_tolerance;
+  auto dense = odeint::make_dense_output(abs_tol, rel_tol, options.max_step_s, Stepper());
+  dense.initialize(x0, 0.0, 1.0);
+  const std::optional<LastStep> last = step_to_ground(dense, rhs, altitude, x0, max_time);
+  if (!last) return std::nullopt;
+  const double t_hit = crossing_time(dense, altitude, last->g_old);
 
   // Re-integrate the last partial step without interpolation, then remove the remaining
   // (sub-millimetre) altitude error along the velocity.
-  State x_hit = x_old;
+  State x_hit = last->x_old;
   const double t_start = dense.previous_time();
   if (t_hit > t_start) {
     odeint::integrate_adaptive(odeint::make_controlled(abs_tol, rel_tol, Stepper()), rhs, x_hit,
@@ -141,18 +175,7 @@ std::optional<ImpactPoint<double>> numerical_iip(const Vec3d& r_eci, const Vec3d
       tau_hit += dt;
     }
   }
-  central_angle += angle_between(position(x_old), r_hit);
-
-  const double t_abs = time_s + tau_hit;
-  const Vec3d r_ecef = earth::ecef_from_eci(r_hit, t_abs, earth);
-  const auto geo = earth::geodetic_from_ecef(r_ecef, earth);
-  ImpactPoint<double> p;
-  p.latitude_rad = geo.latitude_rad;
-  p.longitude_rad = detail::wrap_pi(geo.longitude_rad);
-  p.time_to_impact_s = tau_hit;
-  p.central_angle_rad = central_angle;
-  p.u_impact_eci = r_hit / r_hit.norm();
-  return p;
+  return impact_point(r_hit, tau_hit, time_s, last->central_angle_rad + angle_between(position(last->x_old), r_hit), earth);
 }
 
 }  // namespace liftoff::outputs
