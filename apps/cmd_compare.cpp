@@ -168,8 +168,8 @@ void add_compare(CLI::App& app, Action& action) {
       sequential::SequentialResult seq;
       try {
         if (fixed_vehicle) {
-          seq.status = "not_applicable";
-          seq.stopped_step = "input";
+          seq.status = sequential::SequentialStatus::not_applicable;
+          seq.stopped_step = sequential::SequentialStep::input;
           seq.cause = "the vehicle is fixed (objective max_payload or max_final_mass): there are no stages to size, "
                       "and the sequential method's trajectory step is the simultaneous solve itself; compare the "
                       "min_liftoff_mass variant of the mission";
@@ -180,10 +180,10 @@ void add_compare(CLI::App& app, Action& action) {
       } catch (const std::invalid_argument& e) {
         // A valid mission the sequential method cannot take (e.g. a booster arrangement optimal staging does
         // not model): say why, and still report the simultaneous result.
-        seq.status = "unsupported";
+        seq.status = sequential::SequentialStatus::unsupported;
         seq.message = e.what();
         seq.cause = e.what();
-        seq.stopped_step = "input";
+        seq.stopped_step = sequential::SequentialStep::input;
       }
       nlohmann::json seq_j = io::sequential_json(seq);
 
@@ -212,7 +212,8 @@ void add_compare(CLI::App& app, Action& action) {
       }
       io::write_outputs(o->out, files);
       print_compare(m, seq_j, sim_j);
-      const bool seq_ok = seq.status == "converged" || seq.status == "not_applicable";
+      const bool seq_ok = seq.status == sequential::SequentialStatus::converged ||
+                          seq.status == sequential::SequentialStatus::not_applicable;
       return seq_ok && design::accepted(outcome.status) ? 0 : 1;
     };
   });

@@ -63,7 +63,7 @@ static void BM_Compare(benchmark::State& state, const char* file) {
     const auto seq = sequential::run(m, so);
     seq_iterations = static_cast<int>(seq.history.size());
     seq_s = seq.wall_time_s;
-    status = seq.status;
+    status = std::string(design::name_of(seq.status));
     design::LaunchProblem p(m);
     const auto o = design::optimize(p, design::Solver::ipopt, dso);
     sim_iterations = o.solve.iterations;

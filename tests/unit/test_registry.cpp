@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "liftoff/design/registry.hpp"
+#include "liftoff/sequential/sequential.hpp"
 
 using namespace liftoff::design;
 
@@ -68,6 +69,17 @@ TEST(Registry, EveryNameParsesBack) {
   expect_round_trip<SolveStatus>();
   expect_round_trip<Objective>();
   expect_round_trip<Transcription>();
+  expect_round_trip<liftoff::sequential::SequentialStatus>();
+}
+
+// The sequential loop's statuses and steps are the strings compare.json has always written (issue 25).
+TEST(Registry, SequentialNamesAreThoseOfCompareJson) {
+  using liftoff::sequential::SequentialStatus;
+  using liftoff::sequential::SequentialStep;
+  EXPECT_EQ(names<SequentialStatus>(), (std::vector<std::string>{"converged", "stalled", "diverged", "iteration_limit", "failed",
+                                                                 "not_applicable", "unsupported"}));
+  EXPECT_EQ(name_of(SequentialStep::convergence_check), "convergence check");
+  EXPECT_EQ(name_of(SequentialStep::none), "");
 }
 
 TEST(Registry, ListsForMessages) {

@@ -42,7 +42,7 @@ TEST(Sequential, Case1EndsWithAStatusAndIsNotLighterThanSimultaneous) {
   const auto r = sequential::run(m, opt);
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // From the defaults the loop must converge on Case I: a failing sequential method fails this test.
-  ASSERT_EQ(r.status, "converged") << r.message;
+  ASSERT_EQ(r.status, sequential::SequentialStatus::converged) << r.message;
   EXPECT_FALSE(r.message.empty());
   ASSERT_GE(r.history.size(), 1u);
   EXPECT_LE(int(r.history.size()), opt.max_iterations);
@@ -60,7 +60,7 @@ TEST(Sequential, Case1EndsWithAStatusAndIsNotLighterThanSimultaneous) {
   const auto j = io::sequential_json(r);
   EXPECT_EQ(j["history"].size(), r.history.size());
   EXPECT_EQ(j["iterations"].get<int>(), int(r.history.size()));
-  EXPECT_EQ(j["status"].get<std::string>(), r.status);
+  EXPECT_EQ(j["status"].get<std::string>(), design::name_of(r.status));
   EXPECT_LT(elapsed, 60.0);
 
   {
@@ -153,9 +153,9 @@ TEST(Sequential, FailedTrajectoryStepNamesIterationStepAndCause) {
   opt.enlargements = 0;
   opt.max_iterations = 3;
   const auto r = sequential::run(m, opt);
-  EXPECT_EQ(r.status, "failed");
+  EXPECT_EQ(r.status, sequential::SequentialStatus::failed);
   EXPECT_EQ(r.stopped_iteration, 1);
-  EXPECT_EQ(r.stopped_step, "trajectory");
+  EXPECT_EQ(r.stopped_step, sequential::SequentialStep::trajectory);
   EXPECT_NE(r.cause.find("iteration_limit"), std::string::npos) << r.cause;
   EXPECT_NE(r.message.find("iteration 1, step 'trajectory'"), std::string::npos) << r.message;
   ASSERT_EQ(r.history.size(), 1u);

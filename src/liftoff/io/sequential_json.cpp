@@ -45,12 +45,12 @@ nlohmann::json sequential_iteration_json(const sequential::Iteration& it) {
 
 nlohmann::json sequential_json(const sequential::SequentialResult& r) {
   nlohmann::json j = r.design_flown ? flight_json(r.design_flight, r.final_mission, r.design_inputs) : nlohmann::json::object();
-  j["status"] = r.status;
+  j["status"] = std::string(design::name_of(r.status));
   j["method"] = "sequential";
   j["message"] = r.message;
   j["iterations"] = int(r.history.size());
   j["stopped_iteration"] = r.stopped_iteration;
-  j["stopped_step"] = r.stopped_step;
+  j["stopped_step"] = std::string(design::name_of(r.stopped_step));
   j["cause"] = r.cause;
   j["initial_losses_source"] = r.initial_losses_source;
   j["boosters_held_at_file_size"] = r.boosters_held;

@@ -132,13 +132,14 @@ struct Loop {
     }
     return file_anchor.get();
   }
-  void stop(int it, const char* status, const char* step, const std::string& cause) {
+  void stop(int it, SequentialStatus status, SequentialStep step, const std::string& cause) {
     res.status = status;
     res.stopped_iteration = it;
     res.stopped_step = step;
     res.cause = cause;
-    res.message = res.status == "converged" ? fmt::format("converged after iteration {}", it)
-                                            : fmt::format("{} at iteration {}, step '{}': {}", status, it, step, cause);
+    res.message = status == SequentialStatus::converged
+                      ? fmt::format("converged after iteration {}", it)
+                      : fmt::format("{} at iteration {}, step '{}': {}", design::name_of(status), it, design::name_of(step), cause);
   }
   // The update halved back towards the last losses.
   void halve_update() {
@@ -328,7 +329,7 @@ bool stopped_by_failure(Loop& L, int it, Iteration& rec, const Attempt& a, Clock
     rec.inner_status = "sizing infeasible";
     rec.wall_time_s = seconds_since(t0);
     L.res.history.push_back(rec);
-    L.stop(it, "diverged", "sizing", fmt::format("the stages cannot deliver the required delta-v ({})", a.sizing_error));
+    L.stop(it, SequentialStatus::diverged, SequentialStep::sizing, fmt::format("the stages cannot deliver the required delta-v ({})", a.sizing_error));
     return true;
   }
   rec.inner_status = out.status;
@@ -338,7 +339,7 @@ bool stopped_by_failure(Loop& L, int it, Iteration& rec, const Attempt& a, Clock
     L.res.history.push_back(rec);
     L.res.last_problem = L.good_problem;  // the final design stays the last vehicle that flew
     L.res.last_outcome = L.good_outcome;
-    L.stop(it, "stalled", "trajectory",
+    L.stop(it, SequentialStatus::stalled, SequentialStep::trajectory,
            fmt::format("the update towards the design payload sizes vehicles the trajectory step cannot fly (last tried "
                        "{:.0f} kg, '{}', after {} halving(s) of the update back to the last losses); the last vehicle that "
                        "flew (iteration {}) carries {:+.3f} % of the design payload (tolerance {:.3f} %), a feasible design",
@@ -356,12 +357,12 @@ bool stopped_by_failure(Loop& L, int it, Iteration& rec, const Attempt& a, Clock
                   rec.continuation_steps > 0 ? fmt::format("a vehicle continuation (failed at step {}), ", rec.continuation_steps) : "",
                   rec.backtracks, rec.enlargements);
   if (out.status == "not attempted")
-    L.stop(it, "diverged", "trajectory", a.threw);
+    L.stop(it, SequentialStatus::diverged, SequentialStep::trajectory, a.threw);
   else if (!a.threw.empty())
-    L.stop(it, "failed", "trajectory", fmt::format("the max-payload optimisation of the {:.0f} kg vehicle threw: {} (after {})",
+    L.stop(it, SequentialStatus::failed, SequentialStep::trajectory, fmt::format("the max-payload optimisation of the {:.0f} kg vehicle threw: {} (after {})",
                                                    rec.liftoff_mass_kg, a.threw, tried));
   else
-    L.stop(it, "failed", "trajectory",
+    L.stop(it, SequentialStatus::failed, SequentialStep::trajectory,
            fmt::format("the max-payload optimisation of the {:.0f} kg vehicle ended '{}' after {} solver iterations ({}){}"
                        " (after {})", rec.liftoff_mass_kg, out.status, out.solve.iterations, out.solve.message,
                        violated_list(out), tried));
@@ -423,26 +424,26 @@ bool stopped_or_updated(Loop& L, int it, Iteration& rec, Clock::time_point t0) {
     std::fprintf(stderr, " m/s, w %.3f, %.2f s\n", L.w, rec.wall_time_s);
   }
   if (done) {
-    L.stop(it, "converged", "convergence check", "");
+    L.stop(it, SequentialStatus::converged, SequentialStep::convergence_check, "");
     return true;
   }
   L.prev_abs_error = abs_error;
   L.prev_error = rec.payload_error;
   if (stalled) {
-    L.stop(it, "stalled", "convergence check",
+    L.stop(it, SequentialStatus::stalled, SequentialStep::convergence_check,
            fmt::format("the loop reached a fixed point {:+.3f} % from the design payload (tolerance {:.3f} %): at these "
                        "losses the sized vehicle and the flown one differ (the staging model's booking of the flight)",
                        100 * rec.payload_error, 100 * opt.payload_tolerance));
     return true;
   }
   if (L.growing >= opt.divergence_window) {
-    L.stop(it, "diverged", "convergence check",
+    L.stop(it, SequentialStatus::diverged, SequentialStep::convergence_check,
            fmt::format("the payload error grew {} iterations in a row (now {:+.3f} %, w = {:.3f})", L.growing,
                        100 * rec.payload_error, L.w));
     return true;
   }
   if (it == opt.max_iterations) {
-    L.stop(it, "iteration_limit", "convergence check",
+    L.stop(it, SequentialStatus::iteration_limit, SequentialStep::convergence_check,
            fmt::format("no convergence in {} iterations (payload error {:+.3f} %)", it, 100 * rec.payload_error));
     return true;
   }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "liftoff/design/optimize.hpp"
+#include "liftoff/design/registry.hpp"
 #include "liftoff/mission/mission.hpp"
 #include "liftoff/sequential/mission_staging.hpp"
 
@@ -76,11 +77,18 @@ struct Iteration {
   std::vector<StageIteration> stages;
 };
 
+// How the loop ended (compare.json "status"; names in design::EnumNames<SequentialStatus> below).
+// not_applicable and unsupported: the loop did not run (apps/cmd_compare.cpp: a fixed vehicle, an input the
+// sequential method cannot take).
+enum class SequentialStatus { converged, stalled, diverged, iteration_limit, failed, not_applicable, unsupported };
+// The step that ended the run (compare.json "stopped_step").
+enum class SequentialStep { none, input, sizing, trajectory, convergence_check };
+
 struct SequentialResult {
-  std::string status;                 // converged, stalled, diverged, iteration_limit, failed
+  SequentialStatus status = SequentialStatus::failed;
   std::string message;                // e.g. "converged after iteration 9", "failed at iteration 2, step ..."
   int stopped_iteration = 0;          // the iteration the loop stopped at (1-based)
-  std::string stopped_step;           // sizing, trajectory or convergence check (the step that ended the run)
+  SequentialStep stopped_step = SequentialStep::none;
   std::string cause;                  // why it stopped (empty on convergence)
   std::string initial_losses_source;  // options, first flight or loss model
   std::vector<std::string> boosters_held;  // booster groups P_S drops, held at the file's size (last sizing)
@@ -103,3 +111,26 @@ struct SequentialResult {
 SequentialResult run(const design::PosedMission& mission, const SequentialOptions& options = {});
 
 }  // namespace liftoff::sequential
+
+namespace liftoff::design {
+template <>
+struct EnumNames<sequential::SequentialStatus> {
+  using S = sequential::SequentialStatus;
+  static constexpr std::array<Named<S>, 7> table{{{S::converged, "converged"},
+                                                 {S::stalled, "stalled"},
+                                                 {S::diverged, "diverged"},
+                                                 {S::iteration_limit, "iteration_limit"},
+                                                 {S::failed, "failed"},
+                                                 {S::not_applicable, "not_applicable"},
+                                                 {S::unsupported, "unsupported"}}};
+};
+template <>
+struct EnumNames<sequential::SequentialStep> {
+  using S = sequential::SequentialStep;
+  static constexpr std::array<Named<S>, 5> table{{{S::none, ""},
+                                                 {S::input, "input"},
+                                                 {S::sizing, "sizing"},
+                                                 {S::trajectory, "trajectory"},
+                                                 {S::convergence_check, "convergence check"}}};
+};
+}  // namespace liftoff::design

@@ -25,7 +25,7 @@ struct PointOptions {
 };
 
 struct PointResult {
-  std::string status = "failed";  // optimal, infeasible, iteration_limit, failed
+  std::string status = "failed";  // the outcome's (design/status.hpp), or kNotSolved (trade/sweep.hpp)
   std::string start;              // "default guess", "neighbour", "default guess (neighbour failed)"
   long warm_from = -1;            // the point whose optimum was the start (-1: default guess)
   nlohmann::json result;          // result.json, with sensitivities (null if no solve ran)
