@@ -5,11 +5,12 @@
 #include <cmath>
 
 #include "liftoff/flight/steering/registry.hpp"
+#include "liftoff/earth/constants.hpp"
 
 namespace liftoff::design {
 namespace {
 
-constexpr double kVerticalPitchRad = 3.14159265358979323846 / 2;
+constexpr double kVerticalPitchRad = constants::pi / 2;
 
 // Whether phase p starts vertical: the first phase, or one after a vertical phase.
 bool starts_vertical(const Mission& m, std::size_t p) {

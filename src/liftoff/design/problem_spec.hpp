@@ -12,6 +12,7 @@
 #include "liftoff/design/registry.hpp"
 #include "liftoff/outputs/engineering_checks.hpp"
 #include "liftoff/safety/safety_spec.hpp"
+#include "liftoff/earth/constants.hpp"
 
 namespace liftoff::design {
 
@@ -38,7 +39,7 @@ struct OrbitTarget {
   std::optional<double> apogee_altitude_m;       // above the equatorial radius [m]
   // Acceptance tolerances used when reporting "satisfied" (the solver drives them to ~0).
   double altitude_tolerance_m = 100.0;
-  double angle_tolerance_rad = 0.01 * 3.14159265358979323846 / 180.0;
+  double angle_tolerance_rad = 0.01 * constants::pi / 180.0;
   double speed_tolerance_m_s = 1.0;
 };
 
@@ -55,9 +56,9 @@ struct ProblemSpec {
   std::vector<std::string> sized_elements;    // elements whose structural mass is a variable
   double structural_mass_min_factor = 0.3;    // bounds relative to the initial guess
   double structural_mass_max_factor = 3.0;
-  double pitch_min_rad = -10.0 * 3.14159265358979323846 / 180.0;
-  double pitch_max_rad = 90.0 * 3.14159265358979323846 / 180.0;
-  double yaw_range_rad = 60.0 * 3.14159265358979323846 / 180.0;  // +- around the initial guess
+  double pitch_min_rad = -10.0 * constants::pi / 180.0;
+  double pitch_max_rad = 90.0 * constants::pi / 180.0;
+  double yaw_range_rad = 60.0 * constants::pi / 180.0;  // +- around the initial guess
   double payload_min_factor = 0.01;           // max_payload: lower bound on payload / initial
   double payload_max_factor = 3.0;            // max_payload: upper bound on payload / initial
   double duration_min_factor = 0.05;          // free phases: duration bounds / initial guess

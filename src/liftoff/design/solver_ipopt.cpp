@@ -102,8 +102,7 @@ class Adapter : public Ipopt::TNLP {
       return fmt::format("the constraint '{}'", p_.constraint_name(int(i)));
     });
   }
-  bool eval_jac_g(Index n, const Number* x, bool, Index m, Index, Index* rows, Index* cols, Number* values) override {
-    (void)m;
+  bool eval_jac_g(Index n, const Number* x, bool, Index, Index, Index* rows, Index* cols, Number* values) override {
     if (!values) {
       for (std::size_t k = 0; k < rows_.size(); ++k) rows[k] = rows_[k], cols[k] = cols_[k];
       return true;

@@ -10,6 +10,7 @@
 #include "liftoff/earth/frames.hpp"
 #include "liftoff/flight/records.hpp"
 #include "liftoff/mission/phase.hpp"
+#include "liftoff/earth/constants.hpp"
 
 namespace liftoff::flight {
 
@@ -29,7 +30,7 @@ struct SteeringProfile {
 // The attitude a phase ends with, for the next phase's start, and the decision variables behind it.
 template <class T>
 struct Handover {
-  Attitude<T> attitude{T(3.14159265358979323846 / 2), T(0.0)};
+  Attitude<T> attitude{T(constants::pi / 2), T(0.0)};
   bool yaw_defined = false;
   AngleRef pitch_ref, yaw_ref;
 };
@@ -147,7 +148,7 @@ Vec3<T> direction_from_attitude(const earth::EnuBasis<T>& b, const T& pitch, con
 template <class T>
 Attitude<T> attitude_from_direction(const earth::EnuBasis<T>& b, const Vec3<T>& d, double yaw_near) {
   using std::asin; using std::atan2;
-  const double pi = 3.14159265358979323846;
+  const double pi = constants::pi;
   const T sin_pitch = d.dot(b.up) / d.norm();
   // Rounding can put |sin| a hair above 1 along the vertical: clamp (by value).
   T pitch = value_of(sin_pitch) >= 1.0 ? T(pi / 2) : value_of(sin_pitch) <= -1.0 ? T(-pi / 2) : T(asin(sin_pitch));

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "liftoff/safety/zones.hpp"
+#include "liftoff/earth/constants.hpp"
 
 namespace liftoff::safety {
 
@@ -41,9 +42,9 @@ struct DispersionSpec {
   Spread structural_mass{Spread::Kind::normal, 0.0, 0.01};    // relative, per element
   Spread propellant_mass{Spread::Kind::normal, 0.0, 0.005};   // relative loading, per element
   Spread separation_delta_v_m_s{Spread::Kind::normal, 0.5, 0.2};  // magnitude, backwards [m/s]
-  Spread separation_direction_rad{Spread::Kind::normal, 0.0, 10.0 * 3.14159265358979323846 / 180.0};  // cone
-  Spread pitch_bias_rad{Spread::Kind::normal, 0.0, 0.1 * 3.14159265358979323846 / 180.0};
-  Spread yaw_bias_rad{Spread::Kind::normal, 0.0, 0.1 * 3.14159265358979323846 / 180.0};
+  Spread separation_direction_rad{Spread::Kind::normal, 0.0, 10.0 * constants::pi / 180.0};  // cone
+  Spread pitch_bias_rad{Spread::Kind::normal, 0.0, 0.1 * constants::pi / 180.0};
+  Spread yaw_bias_rad{Spread::Kind::normal, 0.0, 0.1 * constants::pi / 180.0};
   Spread density{Spread::Kind::normal, 0.0, 0.05};            // relative
   // auto: numerical IIP with drag for separated elements (their own Cd table and area), the
   // analytic (Kepler, ellipsoid) one for the fairing; analytic: the analytic one for all.

@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "liftoff/flight/steering.hpp"
+#include "liftoff/earth/constants.hpp"
 
 namespace liftoff::flight {
 
@@ -20,12 +21,12 @@ struct LinearTangentLaw : LawBase {
   static constexpr bool commands_attitude = true;
   // The end attitude depends on pitch_0 and c: more than one variable per angle.
   static constexpr bool hands_over_variables = false;
-  static constexpr double kMaxPitch = 89.0 * 3.14159265358979323846 / 180.0;  // tan(pitch_0) stays finite
+  static constexpr double kMaxPitch = 89.0 * constants::pi / 180.0;  // tan(pitch_0) stays finite
   static constexpr double kRateScale = 1e-2;  // [1/s] per unit of the NLP variable
   static constexpr double kMaxRate = 0.1;     // [1/s]: tan(pitch) changes by at most 0.1 per second
 
   std::vector<LawKey> keys() const {
-    const double deg = 3.14159265358979323846 / 180.0, open = std::numeric_limits<double>::quiet_NaN();
+    const double deg = constants::deg, open = std::numeric_limits<double>::quiet_NaN();
     return {{"pitch_deg", deg, -89.0, 89.0, open}, {"tan_pitch_rate_per_s", 1.0, -kMaxRate, kMaxRate, open},
             {"yaw_deg", deg, -720.0, 720.0, open}};
   }

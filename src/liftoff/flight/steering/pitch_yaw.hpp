@@ -8,6 +8,7 @@
 
 #include "liftoff/flight/node_interval.hpp"
 #include "liftoff/flight/steering.hpp"
+#include "liftoff/earth/constants.hpp"
 
 namespace liftoff::flight {
 
@@ -35,7 +36,7 @@ struct PitchYawLaw : LawBase {
   template <class T>
   void start(SteeringProfile<T>& p, const std::vector<T>& values, const Steering& s, const Handover<T>& previous,
              const Vec3<T>&) const {
-    constexpr double pi = 3.14159265358979323846;
+    constexpr double pi = constants::pi;
     p.values.clear();
     if (!s.start_free) {  // continuity: the start node is the previous phase's end attitude
       p.values.push_back(previous.attitude.pitch_rad);

@@ -1,6 +1,7 @@
 #pragma once
 // `vertical`: thrust along the local (geocentric) vertical; no variables.
 #include "liftoff/flight/steering.hpp"
+#include "liftoff/earth/constants.hpp"
 
 namespace liftoff::flight {
 
@@ -14,7 +15,7 @@ struct VerticalLaw : LawBase {
   Handover<T> hand_over(const SteeringProfile<T>&, const StepSample<T>&, const Handover<T>& previous, int,
                         const Steering&) const {
     Handover<T> h = previous;
-    h.attitude.pitch_rad = T(3.14159265358979323846 / 2);
+    h.attitude.pitch_rad = T(constants::pi / 2);
     h.pitch_ref = {};
     return h;
   }
