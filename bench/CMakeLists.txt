@@ -5,3 +5,7 @@ if(LIFTOFF_BENCH_SOURCES)
   target_link_libraries(liftoff_bench PRIVATE liftoff benchmark::benchmark benchmark::benchmark_main)
   target_compile_definitions(liftoff_bench PRIVATE LIFTOFF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+# Tables for the docs, printed on demand (bench/surveys/surveys.cpp; not part of ctest).
+add_executable(liftoff_surveys ${CMAKE_CURRENT_SOURCE_DIR}/surveys/surveys.cpp)
+target_link_libraries(liftoff_surveys PRIVATE liftoff)
+target_compile_definitions(liftoff_surveys PRIVATE LIFTOFF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

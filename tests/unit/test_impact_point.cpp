@@ -173,8 +173,11 @@ TEST(AnalyticIip, EllipsoidVariantMatchesNumericalOnWgs84) {
     const auto nu = numerical_iip(r, v, c.t_s, e);
     ASSERT_TRUE(an && nu);
     const double dist = (ground_point(*an, e) - ground_point(*nu, e)).norm();
-    EXPECT_LT(dist, 100.0);
-    EXPECT_NEAR(an->time_to_impact_s, nu->time_to_impact_s, 0.05);
+    // At the measured accuracy (issue 25): 0.134 m and 1.6e-5 s at most over these cases (printed below,
+    // 2026-12-22). The margin (0.5 m, 1e-4 s) allows another libm's or compiler's rounding in the
+    // adaptive integrator's steps; a regression of either model shows as metres.
+    EXPECT_LT(dist, 0.5);
+    EXPECT_NEAR(an->time_to_impact_s, nu->time_to_impact_s, 1e-4);
     max_dist = std::max(max_dist, dist);
     max_dt = std::max(max_dt, std::abs(an->time_to_impact_s - nu->time_to_impact_s));
     // The sphere of radius a with geocentric latitude: how far off the ellipsoid would be.

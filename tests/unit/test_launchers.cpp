@@ -1,7 +1,6 @@
 // Diagnosis and continuation (design/diagnosis, design/continuation) on Case I pushed past what its
 // vehicle can do, and two real launchers solved from the program's guess (both variants).
-// The DISABLED_Measure tests print the figures of docs/launchers.md:
-//   build/tests/liftoff_unit_tests --gtest_also_run_disabled_tests --gtest_filter='*Measure*'
+// The figures of docs/launchers.md are printed by bench/surveys (liftoff_surveys).
 #include <gtest/gtest.h>
 
 #include "liftoff/design/status.hpp"
@@ -21,19 +20,17 @@
 #include "liftoff/design/diagnosis.hpp"
 #include "liftoff/io/mission_file.hpp"
 
+#include "case_tools.hpp"
+
 using namespace liftoff;
 
 namespace {
 std::string source(const std::string& rel) { return std::string(LIFTOFF_SOURCE_DIR) + "/" + rel; }
 
 io::MissionFile case1_with_payload(double payload_kg) {
-  std::ifstream f(source("cases/kslv2-case1.yaml"));
-  std::stringstream t;
-  t << f.rdbuf();
-  std::string s = t.str();
-  const std::string key = "payload_mass_kg: 3000";
-  s.replace(s.find(key), key.size(), "payload_mass_kg: " + std::to_string(payload_kg));
-  return io::parse_mission(s, "case1-payload.yaml");
+  const std::string text = test::replaced(test::case_text("kslv2-case1.yaml"), "payload_mass_kg: 3000",
+                                          "payload_mass_kg: " + std::to_string(payload_kg));
+  return io::parse_mission(text, "case1-payload.yaml");
 }
 
 design::SolverOptions quiet() {
@@ -115,65 +112,3 @@ INSTANTIATE_TEST_SUITE_P(Launchers, LauncherSolve,
                          ::testing::Values("electron-min-mass", "electron-max-payload", "minotaur1-min-mass",
                                            "minotaur1-max-payload"));
 
-// ---- Measurements for docs/launchers.md (not run by default) ----
-TEST(Measure, DISABLED_Case1PayloadSweep) {
-  std::printf("| payload [kg] | first solve | iterations | time [s] | continuation | final status | iterations (all steps) | time (all) [s] | lift-off mass [kg] | diagnosis |\n|---|---|---|---|---|---|---|---|---|---|\n");
-  for (double pl = 1000; pl <= 5000; pl += 250) {
-    const io::MissionFile m = case1_with_payload(pl);
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto c = design::solve_with_continuation(m, design::Solver::ipopt, quiet());
-    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    int it = 0;
-    for (const auto& s : c.steps) it += s.iterations;
-    std::string why;
-    if (c.outcome.status != "optimal" && c.outcome.status != "acceptable") {
-      const auto d = design::diagnose(*c.problem, c.outcome, design::Solver::ipopt, quiet(), !c.continued);
-      for (std::size_t i = 0; i < d.findings.size() && i < 2; ++i) why += d.findings[i] + "; ";
-      if (c.continued && c.steps.size() > 1) why = fmt::format("fixed vehicle carries {:.0f} kg; ", c.steps[1].payload_kg) + why;
-    } else {
-      const auto b = design::bounds_holding(*c.problem, c.outcome);
-      for (const auto& x : b)
-        if (x.variable.rfind("m_s", 0) == 0) why += x.variable + " on its " + x.side + " bound; ";
-    }
-    std::printf("| %.0f | %s | %d | %.2f | %s | %s | %d | %.2f | %.1f | %s |\n", pl, c.steps[0].status.c_str(), c.steps[0].iterations,
-                c.steps[0].wall_time_s, c.continued ? "yes" : "no", c.outcome.status.c_str(), it, t,
-                c.outcome.flight.ok() ? c.outcome.flight.liftoff_mass_kg : 0.0, why.c_str());
-    std::fflush(stdout);
-  }
-}
-
-TEST(Measure, DISABLED_Case1PerturbedStarts) {
-  const io::MissionFile m = io::load_mission(source("cases/kslv2-case1.yaml"));
-  design::LaunchProblem base(m);
-  const auto ref = design::optimize(base, design::Solver::ipopt, quiet());
-  const double m_ref = ref.flight.liftoff_mass_kg;
-  std::mt19937 gen(20261216u);
-  std::uniform_real_distribution<double> mass(0.85, 1.15), angle(-5.0, 5.0);
-  int close = 0, accepted = 0;
-  std::printf("| start | fraction of the perturbation kept (flying_start) | status | iterations | time [s] | lift-off mass [kg] | vs reference |\n|---|---|---|---|---|---|---|\n");
-  for (int k = 0; k < 20; ++k) {
-    design::LaunchProblem p(m);
-    Eigen::VectorXd x = p.initial_point();
-    for (int i = 0; i < p.num_variables(); ++i) {
-      const auto kind = p.variables()[i].kind;
-      if (kind == design::VariableKind::structural_mass) x(i) *= mass(gen);
-      else if (kind == design::VariableKind::steering) x(i) += angle(gen) * constants::deg;
-    }
-    const double kept = design::flying_start(p, x);
-    std::string status;
-    double mass_kg = 0, t = 0;
-    int it = 0;
-    try {
-      const auto o = design::optimize(p, design::Solver::ipopt, quiet());
-      status = o.status, mass_kg = o.flight.ok() ? o.flight.liftoff_mass_kg : 0.0, t = o.wall_time_s, it = o.solve.iterations;
-    } catch (const std::exception& e) {
-      status = std::string("refused: ") + e.what();
-    }
-    const double rel = mass_kg / m_ref - 1.0;
-    accepted += status == "optimal" || status == "acceptable";
-    close += (status == "optimal" || status == "acceptable") && std::abs(rel) < 1e-3;
-    std::printf("| %d | %.3f | %s | %d | %.2f | %.1f | %+.4f %% |\n", k + 1, kept, status.c_str(), it, t, mass_kg, 100 * rel);
-    std::fflush(stdout);
-  }
-  std::printf("reference %.1f kg; accepted %d / 20, within 0.1 %%: %d / 20\n", m_ref, accepted, close);
-}

@@ -1,5 +1,10 @@
 // Multiple shooting against our own single-shooting optima of Cases I-III (pinned in
 // docs/validation.md), from a guess that crashes, and with a steering too fine for single shooting.
+// REGRESSION PINS (issue 25): 154,406 / 175,866 / 154,437 kg are liftoff's own single-shooting optima,
+// not independent answers. What is independent here is the agreement of two transcriptions with
+// different variables, defects and Jacobians on the same optimum (0.05 %); the paper's published Case I-III
+// figures are compared in docs/validation.md, and the Betts Delta III benchmark
+// (tests/benchmarks/delta3_betts.sh) checks a published optimum to 0.01 %.
 #include <gtest/gtest.h>
 
 #include "liftoff/flight/steering/registry.hpp"
@@ -36,7 +41,7 @@ void expect_converged(const design::OptimizationOutcome& o, double liftoff_mass_
 }  // namespace
 
 TEST(MultipleShootingTest, CasesOneToThreeReachTheSingleShootingOptima) {
-  // Single-shooting optima (docs/validation.md): 154,406 / 175,866 / 154,437 kg.
+  // Single-shooting optima (docs/validation.md): 154,406 / 175,866 / 154,437 kg (regression pins, see above).
   const std::pair<const char*, double> cases[] = {
       {"kslv2-case1.yaml", 154406.0}, {"kslv2-case2.yaml", 175866.0}, {"kslv2-case3.yaml", 154437.0}};
   for (const auto& [file, mass] : cases) expect_converged(solve_ms(io::load_mission(case_path(file))), mass, file);
@@ -62,36 +67,3 @@ TEST(MultipleShootingTest, TwentyNodesPerSteeredPhase) {
   EXPECT_LT(o.flight.liftoff_mass_kg, 154406.0);  // finer steering: lighter
 }
 
-// Robustness survey (docs/validation.md), run on demand: --gtest_also_run_disabled_tests.
-// 20 perturbed Case I starts, masses x U(0.85, 1.15), angles +- 5 deg, in both transcriptions.
-TEST(MultipleShootingTest, DISABLED_PerturbedStartsSurvey) {
-  const io::MissionFile base = io::load_mission(case_path("kslv2-case1.yaml"));
-  for (auto t : {design::Transcription::single_shooting, design::Transcription::multiple_shooting}) {
-    int refused = 0, converged = 0, at_optimum = 0;
-    for (unsigned seed = 1; seed <= 20; ++seed) {
-      std::mt19937 gen(seed);
-      std::uniform_real_distribution<double> mass(0.85, 1.15), angle(-5.0, 5.0);
-      io::MissionFile m = base;
-      m.problem.transcription = t;
-      for (auto& e : m.vehicle.elements) e.structural_mass_kg *= mass(gen);
-      for (auto& ph : m.phases) {
-        for (std::size_t j = 0; j < ph.steering.values.size(); j += 2) ph.steering.values[j] += angle(gen) * constants::deg;
-        for (std::size_t j = 1; j < ph.steering.values.size(); j += 2) ph.steering.values[j] += angle(gen) * constants::deg;
-      }
-      try {
-        design::LaunchProblem p(m);
-        design::SolverOptions so;
-        so.verbose = false;
-        const auto o = design::optimize(p, design::Solver::ipopt, so);
-        if (design::accepted(o.status) && o.reflown_constraints_hold) {
-          ++converged;
-          if (std::abs(o.flight.liftoff_mass_kg / 154406.0 - 1.0) < 5e-4) ++at_optimum;
-        }
-      } catch (const std::invalid_argument&) {
-        ++refused;
-      }
-    }
-    std::printf("%s: refused %d, converged %d, at the optimum %d of 20\n",
-                t == design::Transcription::multiple_shooting ? "multiple shooting" : "single shooting", refused, converged, at_optimum);
-  }
-}

@@ -149,8 +149,12 @@ TEST(Throttle, AnAxialLimitIsMetByThrottlingWithALighterVehicle) {
       test::replaced(text, "    throttle: {relative_thrust: [1.0, 1.0, 1.0, 1.0, 1.0]}   # initial guess: full thrust\n", "");
   const auto reference = solve_quietly(io::parse_mission(plain, "case1-5g-no-throttle.yaml"));
   ASSERT_TRUE(design::accepted(reference.status)) << reference.status;
+  // REGRESSION PINS (issue 25): 158,077 kg, 154,977.04 kg and the last node's 0.8878 below are what
+  // liftoff itself produced (measured 2026-12-16: 31 iterations; Case I without the limit: 154,406.44 kg),
+  // not independent answers: they catch a change of the result, not an error in it. The independent
+  // checks of this test are the physics ones: the 5 g limit is active (axial_max), the throttle sits on its
+  // bound where the limit is not, and the throttled vehicle is lighter than the unthrottled one.
   EXPECT_NEAR(reference.flight.liftoff_mass_kg, 158077.0, 1.0);
-  // Measured 2026-12-16: 154,977.04 kg, 31 iterations (Case I without the limit: 154,406.44 kg).
   EXPECT_NEAR(o.flight.liftoff_mass_kg, 154977.04, 0.05);
   EXPECT_LT(o.flight.liftoff_mass_kg, reference.flight.liftoff_mass_kg - 3000.0);
   // The limit is active; the throttle sits on its upper bound where it is not, and below it at the end.
@@ -187,8 +191,10 @@ TEST(Throttle, AnAxialLimitIsMetByThrottlingWithALighterVehicle) {
 TEST(Throttle, AQLimitIsMetByAThrottleBucket) {
   // Case II (40 kPa) is 175,866 kg: without throttling the ascent must be slower and the vehicle
   // heavier. With stage 1 throttleable the optimum throttles down around max q (a "bucket", as the
-  // Space Shuttle flew) and keeps full thrust elsewhere. Measured 2026-12-16: 156,289.66 kg,
-  // 27 iterations, IPOPT's acceptable level (the constraints hold).
+  // Space Shuttle flew) and keeps full thrust elsewhere. REGRESSION PINS (issue 25): 156,289.66 kg and
+  // the bucket's 0.7546 are liftoff's own result (measured 2026-12-16: 27 iterations, IPOPT's acceptable
+  // level, the constraints hold), not independent answers; the independent checks are the active 40 kPa
+  // limit (q_max), full thrust away from max q and the 15 t saving against Case II.
   const io::MissionFile m = io::parse_mission(case_text("kslv2-case2-throttle.yaml"), "kslv2-case2-throttle.yaml");
   const auto o = solve_quietly(m);
   ASSERT_TRUE(design::accepted(o.status)) << o.status << " " << o.status_reason;
