@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <boost/math/tools/minima.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -27,36 +29,18 @@ std::vector<StageSpec> kslv2() { return liftoff::test::kslv2_stages(); }
 
 double stage_bound(const StageSpec& s) { return -s.exhaust_velocity_m_s * std::log(s.structural_fraction); }
 
-// Golden-section minimisation of a unimodal f on [a, b]; returns the minimiser, f at it in *fmin.
+// Minimisation of a unimodal f on [a, b] by Brent's method (Boost.Math, an implementation independent of
+// liftoff's staging code); returns the minimiser, f at it in *fmin. The ends of the interval count too
+// (the minimum may sit on the boundary dv_k = 0).
 double golden_min(const std::function<double(double)>& f, double a, double b, double* fmin) {
-  const double r = 0.5 * (std::sqrt(5.0) - 1.0);
-  double x1 = b - r * (b - a);
-  double x2 = a + r * (b - a);
-  double f1 = f(x1);
-  double f2 = f(x2);
-  for (int it = 0; it < 90; ++it) {
-    if (f1 <= f2) {
-      b = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = b - r * (b - a);
-      f1 = f(x1);
-    } else {
-      a = x1;
-      x1 = x2;
-      f1 = f2;
-      x2 = a + r * (b - a);
-      f2 = f(x2);
-    }
-  }
-  // the ends of the final bracket too (the minimum may sit on the boundary dv_k = 0)
-  double xb = x1;
-  double fb = f1;
-  for (double x : {x2, a, b}) {
-    const double fx = f(x);
-    if (fx < fb) {
-      fb = fx;
-      xb = x;
+  const auto [x, fx] = boost::math::tools::brent_find_minima(f, a, b, std::numeric_limits<double>::digits / 2);
+  double xb = x;
+  double fb = fx;
+  for (double e : {a, b}) {
+    const double fe = f(e);
+    if (fe < fb) {
+      fb = fe;
+      xb = e;
     }
   }
   if (fmin) *fmin = fb;

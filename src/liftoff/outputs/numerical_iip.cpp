@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 
+#include <boost/math/tools/roots.hpp>
 #include <boost/numeric/odeint.hpp>
 
 #include "liftoff/earth/constants.hpp"
@@ -76,36 +77,23 @@ std::optional<LastStep> step_to_ground(Dense& dense, const Rhs& rhs, const Altit
   }
 }
 
-// The crossing lies in [t_a, t_b] (g_a > 0 >= g_b): Illinois regula falsi on the dense output.
+// The crossing lies in [t_a, t_b] (g_a > 0 >= g_b): TOMS 748 (Boost.Math) on the dense output, to a
+// bracket of 1e-9 s; of its two ends, the one with the smaller |altitude| is the crossing.
 template <class Dense, class Altitude>
 double crossing_time(Dense& dense, const Altitude& altitude, double g_old) {
-  double t_a = dense.previous_time(), t_b = dense.current_time();
-  double g_a = g_old, g_b = altitude(dense.current_state());
+  const double t_a = dense.previous_time(), t_b = dense.current_time();
+  const double g_b = altitude(dense.current_state());
+  if (g_b == 0.0) return t_b;
   State x_tmp;
-  int side = 0;
-  for (int it = 0; it < 100 && t_b - t_a > 1e-9; ++it) {
-    double t_c = (t_a * g_b - t_b * g_a) / (g_b - g_a);
-    if (!(t_c > t_a && t_c < t_b)) t_c = 0.5 * (t_a + t_b);
-    dense.calc_state(t_c, x_tmp);
-    const double g_c = altitude(x_tmp);
-    if (g_c == 0.0) {
-      t_a = t_b = t_c;
-      break;
-    }
-    if (g_c > 0.0) {
-      t_a = t_c;
-      g_a = g_c;
-      if (side == 1) g_b *= 0.5;
-      side = 1;
-    } else {
-      t_b = t_c;
-      g_b = g_c;
-      if (side == -1) g_a *= 0.5;
-      side = -1;
-    }
-    if (std::abs(g_c) < 1e-6) break;  // [m]
-  }
-  return std::abs(g_a) < std::abs(g_b) ? t_a : t_b;
+  auto g = [&](double t) {
+    dense.calc_state(t, x_tmp);
+    return altitude(x_tmp);
+  };
+  std::uintmax_t max_evaluations = 100;
+  const auto [lo, hi] = boost::math::tools::toms748_solve(
+      g, t_a, t_b, g_old, g_b, [](double l, double h) { return h - l <= 1e-9; }, max_evaluations,
+      boost::math::policies::policy<boost::math::policies::evaluation_error<boost::math::policies::ignore_error>>());
+  return std::abs(g(lo)) < std::abs(g(hi)) ? lo : hi;
 }
 
 // The impact point from the state at the crossing (t: since lift-off).
