@@ -6,16 +6,14 @@
 // quadratures of the closed-form steering, independently of liftoff's flight code.
 //
 // liftoff flies it on a sphere of radius 1e11 m with GM = g R^2, no rotation, no J2, no atmosphere (the
-// flight model has no flat Earth: its gravity is central). Over the ~200 km flown the local vertical turns
-// by x/R ~ 2e-6 rad and g changes by 2h/R ~ 1e-6: the sphere is flat to about 1e-6. The optimiser is given
+// flight model has no flat Earth: its gravity is central). Over the ~300 km flown the local vertical turns
+// by x/R ~ 3e-6 rad and g changes by 2h/R ~ 2e-6: the sphere is flat to a few 1e-6. The optimiser is given
 // the linear-tangent law with all three of its values free and maximises the final mass (free cut-off),
-// i.e. minimises the burn time, from a guess 25 deg off in pitch_0. Measured 2026-12-22 (single shooting):
+// i.e. minimises the burn time, from a guess 25 deg off in pitch_0. Measured 2026-12-22 (both transcriptions):
 // t_f 185.867888 s against 185.867878 s (5e-8), tan theta_0 and c within 1e-6; the tolerances below
 // (1e-5 in t_f and the final mass, 1e-4 in tan theta_0, 1e-3 in c) sit above the sphere's 1e-6.
-// Multiple shooting does NOT reach it (open, issue 25): with R = 1e11 m IPOPT ends with status -2 even from
-// a guess next to the optimum, with R = 1e9 m it stagnates at the duration's lower bound; the
-// segment start states are scaled by the Earth's radius, which is the first suspect. Only single
-// shooting is checked here until that is understood.
+// Multiple shooting gives the same figures; it needed the bound on its segment start positions to follow the
+// central body's size (design/launch_problem.cpp: 2e7 m, or 3 radii), else this Earth's starts were outside it.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -144,3 +142,4 @@ void expect_known_optimum(const char* transcription) {
 }  // namespace
 
 TEST(KnownOptimum, LinearTangentAscentSingleShooting) { expect_known_optimum("single_shooting"); }
+TEST(KnownOptimum, LinearTangentAscentMultipleShooting) { expect_known_optimum("multiple_shooting"); }

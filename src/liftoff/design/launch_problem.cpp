@@ -313,9 +313,12 @@ void LaunchProblem::build_segments(const flight::FlightInputs<double>& nominal) 
   // Variables: 6 per segment start after the first.
   first_state_var_ = int(vars_.size());
   const char* comp[6] = {"r_x", "r_y", "r_z", "v_x", "v_y", "v_z"};
+  // Bounds of a segment start: |r| within 2e7 m (3 Earth radii for a larger central body, e.g. the near-flat
+  // one of tests/unit/test_linear_tangent_optimum.cpp), |v| within 2e4 m/s.
+  const double position_bound_m = std::max(2e7, 3.0 * m.earth.equatorial_radius_m);
   for (int k = 1; k < segs; ++k)
     for (int c = 0; c < 6; ++c) {
-      const double bound = c < 3 ? 2e7 / start_scales_[c] : 2e4 / start_scales_[c];
+      const double bound = c < 3 ? position_bound_m / start_scales_[c] : 2e4 / start_scales_[c];
       vars_.push_back({VariableKind::state, k, c, start_scales_[c], -bound, bound,
                        fmt::format("{} segment {} ({}) [{}]", comp[c], k, m.phases[plan_.segments[k].phase].name, c < 3 ? "m" : "m/s")});
     }
