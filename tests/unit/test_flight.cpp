@@ -2,7 +2,10 @@
 // burn times m_p / mdot, the rocket equation, and ground contact.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include "liftoff/design/launch_problem.hpp"
+#include "liftoff/earth/frames.hpp"
 #include "liftoff/flight/simulate.hpp"
 #include "liftoff/io/mission_file.hpp"
 
@@ -72,6 +75,32 @@ TEST(Flight, HittingTheGroundEndsCleanly) {
   EXPECT_EQ(fr.status, flight::FlightStatus::ground_impact);
   EXPECT_NE(fr.message.find("hit the ground"), std::string::npos);
   for (const auto& s : fr.samples) ASSERT_TRUE(std::isfinite(s.altitude_m) && std::isfinite(s.dynamic_pressure_Pa));
+}
+
+TEST(Flight, EveryMethodEndsAtTheGroundContactState) {
+  // One ground-contact rule (issue 25): the fixed-step, the adaptive and the sample-free flight all end at
+  // the first state below flight::ground_altitude_m, with that state's time, position and mass (the
+  // adaptive flight used to report the phase-end position with the contact time).
+  io::MissionFile m = io::load_mission(case_path("kslv2-reference.yaml"));
+  m.phases[1].steering.values[0] = 0.0;
+  flight::SimulationOptions fixed, adaptive, no_samples;
+  adaptive.adaptive = true;
+  no_samples.record_samples = false;
+  const double ground = flight::ground_altitude_m(m);
+  for (const flight::SimulationOptions& o : {fixed, adaptive, no_samples}) {
+    const auto fr = flight::simulate(m, flight::nominal_inputs(m), o);
+    ASSERT_EQ(fr.status, flight::FlightStatus::ground_impact);
+    const double h = earth::geodetic_altitude(Vec3d(fr.final.r_eci), m.earth);
+    EXPECT_LT(h, ground);
+    EXPECT_GT(h, ground - 500.0);  // the first state below (one step or output interval of a fall)
+    EXPECT_GT(fr.final.time_s, 1.0);
+    if (!fr.samples.empty()) {
+      EXPECT_EQ(fr.samples.back().time_s, fr.final.time_s);
+      EXPECT_EQ(fr.samples.back().r_eci, fr.final.r_eci);
+      EXPECT_EQ(fr.samples.back().mass_kg, fr.final.mass_kg);
+    }
+    EXPECT_NE(fr.message.find(fmt::format("T+{:.1f} s", fr.final.time_s)), std::string::npos) << fr.message;
+  }
 }
 
 TEST(Flight, LossesAddUpToTheDeltaVBudget) {
