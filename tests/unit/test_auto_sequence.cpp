@@ -37,37 +37,37 @@ io::MissionFile load_auto_with(const std::string& rel, const std::string& key, c
 
 io::MissionFile load_auto(const std::string& rel) { return io::parse_mission(without_flight(rel), rel + " (flight: auto)"); }
 
-std::string law(const flight::Phase& p) { return p.steering.law; }
+std::string law(const mission::Phase& p) { return p.steering.law; }
 std::string element(const io::MissionFile& m, int e) { return m.vehicle.elements[e].name; }
 
-bool separates(const io::MissionFile& m, const flight::Phase& p, const std::string& name) {
+bool separates(const io::MissionFile& m, const mission::Phase& p, const std::string& name) {
   for (const auto& ev : p.events)
-    if (ev.kind == flight::EventKind::separate && element(m, ev.element) == name) return true;
+    if (ev.kind == mission::EventKind::separate && element(m, ev.element) == name) return true;
   return false;
 }
 
-bool jettisons(const flight::Phase& p) {
+bool jettisons(const mission::Phase& p) {
   for (const auto& ev : p.events)
-    if (ev.kind == flight::EventKind::jettison_fairing) return true;
+    if (ev.kind == mission::EventKind::jettison_fairing) return true;
   return false;
 }
 
 // Node count of a pitch/yaw phase (values: pitch and yaw per node).
-std::size_t nodes(const flight::Phase& p) { return p.steering.values.size() / 2; }
+std::size_t nodes(const mission::Phase& p) { return p.steering.values.size() / 2; }
 
 // What every auto sequence must be: vertical from the pad, a pitch-over of at least two nodes, a
 // gravity turn, every element separated once in order, the fairing dropped once.
 void expect_common_shape(const io::MissionFile& m) {
   ASSERT_GE(m.phases.size(), 4u);
   EXPECT_EQ(law(m.phases[0]), "vertical");
-  EXPECT_EQ(m.phases[0].duration_kind, flight::DurationKind::fixed);
+  EXPECT_EQ(m.phases[0].duration_kind, mission::DurationKind::fixed);
   EXPECT_EQ(law(m.phases[1]), "pitch_yaw");
   EXPECT_GE(nodes(m.phases[1]), 2u);
   EXPECT_EQ(law(m.phases[2]), "gravity_turn");
   int jettisoned = 0;
   for (const auto& p : m.phases) jettisoned += jettisons(p) ? 1 : 0;
   EXPECT_EQ(jettisoned, m.vehicle.fairing ? 1 : 0);
-  EXPECT_EQ(m.phases.back().duration_kind, flight::DurationKind::burnout);
+  EXPECT_EQ(m.phases.back().duration_kind, mission::DurationKind::burnout);
   EXPECT_NE(law(m.phases.back()), "gravity_turn");
 }
 
@@ -80,9 +80,9 @@ TEST(AutoSequence, TwoStageVehicle) {
   expect_common_shape(m);
   ASSERT_EQ(m.phases.size(), 5u);
   EXPECT_TRUE(separates(m, m.phases[2], "stage1"));
-  EXPECT_EQ(m.phases[2].duration_kind, flight::DurationKind::burnout);
+  EXPECT_EQ(m.phases[2].duration_kind, mission::DurationKind::burnout);
   EXPECT_TRUE(jettisons(m.phases[3]));
-  EXPECT_EQ(m.phases[3].duration_kind, flight::DurationKind::fixed);
+  EXPECT_EQ(m.phases[3].duration_kind, mission::DurationKind::fixed);
   EXPECT_EQ(element(m, m.phases[4].burning.at(0)), "stage2");
   EXPECT_EQ(nodes(m.phases[4]), 3u);
 }
@@ -154,9 +154,9 @@ TEST(AutoSequence, HighCircularTargetCoastsAndCircularises) {
   expect_common_shape(m);
   const std::size_t n = m.phases.size();
   ASSERT_EQ(n, 8u);
-  EXPECT_EQ(m.phases[n - 3].duration_kind, flight::DurationKind::free);
+  EXPECT_EQ(m.phases[n - 3].duration_kind, mission::DurationKind::free);
   EXPECT_TRUE(m.phases[n - 2].burning.empty());
-  EXPECT_EQ(m.phases[n - 2].duration_kind, flight::DurationKind::free);
+  EXPECT_EQ(m.phases[n - 2].duration_kind, mission::DurationKind::free);
   EXPECT_GT(m.phases[n - 2].duration_s, 1800.0);  // half a transfer ellipse to 1,500 km: about 50 min
   EXPECT_EQ(m.phases[n - 1].burning, m.phases[n - 3].burning);
 }
@@ -166,7 +166,7 @@ TEST(AutoSequence, HeatFluxLimitFreesTheFairingPhase) {
   const auto m = load_auto_with("cases/kslv2-case1.yaml", "objective: min_liftoff_mass",
                                 "objective: min_liftoff_mass\n  max_fairing_heat_flux_W_m2: 1135");
   ASSERT_TRUE(jettisons(m.phases[3]));
-  EXPECT_EQ(m.phases[3].duration_kind, flight::DurationKind::free);
+  EXPECT_EQ(m.phases[3].duration_kind, mission::DurationKind::free);
 }
 
 // `flight: auto` and no flight key give the same phases.
@@ -257,7 +257,7 @@ TEST(AutoSequence, SingleStageWithAndWithoutStrapOns) {
     const auto m = io::parse_mission(single_stage(boosters), "single.yaml");
     expect_common_shape(m);
     ASSERT_EQ(m.phases.size(), 4u);
-    EXPECT_EQ(m.phases[2].duration_kind, boosters ? flight::DurationKind::burnout : flight::DurationKind::fixed);
+    EXPECT_EQ(m.phases[2].duration_kind, boosters ? mission::DurationKind::burnout : mission::DurationKind::fixed);
     if (boosters) {
       EXPECT_TRUE(separates(m, m.phases[2], "srb"));
     } else {  // 167 s of burn: half of what is left after the vertical rise and pitch-over

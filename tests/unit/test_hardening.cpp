@@ -86,7 +86,7 @@ TEST(Steering, HoldKeepsTheInertialThrustDirection) {
   // Fly the reference, then the same with the last phase's steering replaced by hold.
   const std::size_t last = m0.phases.size() - 1;
   io::MissionFile m = m0;
-  m.phases[last].steering = flight::Steering{};
+  m.phases[last].steering = mission::Steering{};
   m.phases[last].steering.law = flight::HoldLaw::name;
   const auto fr = flight::simulate(m, flight::nominal_inputs(m));
   ASSERT_TRUE(fr.ok()) << fr.message;

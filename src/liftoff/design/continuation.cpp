@@ -76,7 +76,7 @@ void start_from(PosedMission& m, const OptimizationOutcome& o, const PosedMissio
   for (std::size_t p = 0; p < m.phases.size(); ++p) {
     auto& ph = m.phases[p];
     if (p < in.steering.size()) ph.steering.values = in.steering[p];
-    if (ph.duration_kind == flight::DurationKind::free && p < in.duration_s.size()) ph.duration_s = in.duration_s[p];
+    if (ph.duration_kind == mission::DurationKind::free && p < in.duration_s.size()) ph.duration_s = in.duration_s[p];
     if (p < in.throttle.size() && in.throttle[p].size() == ph.throttle.nodes.size()) ph.throttle.nodes = in.throttle[p];  // docs/models/throttle.md
   }
   // Bounds are factors on the start's masses: rescale them to keep the reference's bounds. One factor

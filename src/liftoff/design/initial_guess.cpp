@@ -44,7 +44,7 @@ Timeline nominal_timeline(const Mission& m) {
       const double share = flight::throttles(m, ph, e) ? flight::throttle_mean(ph.throttle.nodes) : 1.0;
       return m.vehicle.elements[e].engine.mass_flow_kg_s * share;
     };
-    if (ph.duration_kind == flight::DurationKind::burnout) {
+    if (ph.duration_kind == mission::DurationKind::burnout) {
       const auto& el = m.vehicle.elements[ph.burnout_element];
       d = (el.propellant_mass_kg(el.structural_mass_kg) - consumed[ph.burnout_element]) / flow(ph.burnout_element);
     }

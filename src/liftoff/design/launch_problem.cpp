@@ -42,7 +42,7 @@ LaunchProblem::LaunchProblem(const Mission& m, const ProblemSpec& problem) : mis
     vars_.push_back({VariableKind::payload_mass, 0, 0, nominal.payload_mass_kg, spec.payload_min_factor, spec.payload_max_factor, "payload"});
   for (std::size_t p = 0; p < m.phases.size(); ++p) {
     const auto& ph = m.phases[p];
-    if (ph.duration_kind == flight::DurationKind::free)
+    if (ph.duration_kind == mission::DurationKind::free)
       vars_.push_back({VariableKind::duration, int(p), 0, ph.duration_s, spec.duration_min_factor, spec.duration_max_factor,
                        "duration " + ph.name});
   }

@@ -23,7 +23,7 @@ std::vector<std::string> normalise_phrasing(PosedMission& m) {
   std::vector<std::string> notes;
   if (!m.problem.present || !m.problem.align_gravity_turn_start) return notes;
   for (std::size_t p = 0; p < m.phases.size(); ++p) {
-    flight::Steering& s = m.phases[p].steering;
+    mission::Steering& s = m.phases[p].steering;
     if (s.law != "pitch_yaw" || s.start_free || s.values.size() != 2 || !flight::hands_over_to_zero_alpha(m.phases, p)) continue;
     // The middle node on the flight as written: halfway from the start attitude to the node
     // (known when the phase starts vertical; else left to the first guess).

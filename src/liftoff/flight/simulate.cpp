@@ -286,7 +286,7 @@ struct Flight {
   int nd = 0;                 // derivative vector size (AD)
   FlightInputs<T> in;
   atmosphere::Atmosphere atm;
-  std::vector<vehicle::SizedEngine<T>> engines;
+  std::vector<mission::SizedEngine<T>> engines;
   std::vector<int> steps;     // RK4 steps per phase (fixed by the values of the inputs)
   const ShootingPlan* plan;   // multiple shooting (see ShootingPlan), else null
   bool replace;               // the plan gives the start states of its segments

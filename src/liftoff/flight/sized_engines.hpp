@@ -10,14 +10,14 @@
 namespace liftoff::flight {
 
 template <class T>
-std::vector<vehicle::SizedEngine<T>> sized_engines(const Mission& m, const std::vector<T>& structural_mass_kg,
+std::vector<mission::SizedEngine<T>> sized_engines(const Mission& m, const std::vector<T>& structural_mass_kg,
                                                    const T& payload_mass_kg, int nd) {
   double pad_pressure_Pa = 0.0;
-  if (vehicle::any_engine_sized(m.vehicle)) {
+  if (mission::any_engine_sized(m.vehicle)) {
     const atmosphere::Atmosphere atm = atmosphere::make_atmosphere(m.atmosphere_settings);
     pad_pressure_Pa = atmosphere::evaluate(atm, m.launch_site.altitude_m).pressure_Pa;
   }
-  return vehicle::size_engines(m.vehicle, m.phases, structural_mass_kg, payload_mass_kg, pad_pressure_Pa, nd);
+  return mission::size_engines(m.vehicle, m.phases, structural_mass_kg, payload_mass_kg, pad_pressure_Pa, nd);
 }
 
 }  // namespace liftoff::flight

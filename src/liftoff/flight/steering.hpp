@@ -9,7 +9,7 @@
 
 #include "liftoff/earth/frames.hpp"
 #include "liftoff/flight/records.hpp"
-#include "liftoff/mission/phase.hpp"
+#include "liftoff/flight/mission_types.hpp"
 #include "liftoff/earth/constants.hpp"
 
 namespace liftoff::flight {

@@ -11,6 +11,7 @@
 
 #include "liftoff/earth/scalar.hpp"
 #include "liftoff/flight/node_interval.hpp"
+#include "liftoff/flight/mission_types.hpp"
 #include "liftoff/mission/mission.hpp"
 
 namespace liftoff::flight {

@@ -74,7 +74,7 @@ void parse_engine_sizing(const YamlReader& rd, const YAML::Node& el, const std::
   e.engine_sizing = s;
   // The file's engine, k T_vac,file, is part of the file's structural mass (counted once,
   // mission/engine_sizing.hpp): it must be lighter than that mass.
-  const double engine_kg = vehicle::file_engine_mass_kg(e);
+  const double engine_kg = mission::file_engine_mass_kg(e);
   if (!(engine_kg < e.structural_mass_kg))
     rd.fail(n, p, fmt::format("the file's engine would weigh {:.4g} kg ({:.3g} kg/kN times {:.4g} kN), not less than the "
                               "structural mass {:.4g} kg that contains it: lower the engine mass per thrust",
@@ -120,7 +120,7 @@ YAML::Node sizing_node(const YAML::Node& vehicle, const Mission& m, std::size_t 
 // must have a total thrust-to-weight above 1, or the vehicle cannot leave the pad.
 void check_sized_groups(const YamlReader& rd, const YAML::Node& root, const Mission& m) {
   const auto& v = m.vehicle;
-  const std::vector<int> ign = vehicle::ignition_phases(v, m.phases);
+  const std::vector<int> ign = mission::ignition_phases(v, m.phases);
   for (std::size_t p = 0; p < m.phases.size(); ++p) {
     double sum_ab = 0.0, sum_tw = 0.0;
     bool all_sized = true;
@@ -157,7 +157,7 @@ void check_sized_groups(const YamlReader& rd, const YAML::Node& root, const Miss
 }  // namespace
 
 void check_engine_sizing(const YamlReader& rd, const YAML::Node& root, const Mission& m) {
-  const std::string why = vehicle::engine_sizing_problem(m.vehicle, m.phases);
+  const std::string why = mission::engine_sizing_problem(m.vehicle, m.phases);
   if (why.empty()) {
     check_sized_groups(rd, root, m);
     return;

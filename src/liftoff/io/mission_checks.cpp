@@ -13,12 +13,12 @@
 namespace liftoff::io {
 namespace {
 
-using flight::DurationKind;
+using mission::DurationKind;
 
 std::string phase_key(std::size_t p) { return fmt::format("flight[{}]", p); }
 
 // Full-thrust seconds per second of phase of element e: its mean throttle (docs/models/throttle.md).
-double thrust_share(const Mission& m, const flight::Phase& ph, int e) {
+double thrust_share(const Mission& m, const mission::Phase& ph, int e) {
   return flight::throttles(m, ph, e) ? flight::throttle_mean(ph.throttle.nodes) : 1.0;
 }
 
@@ -90,7 +90,7 @@ void check_separations(const YamlReader& rd, const YAML::Node& root, const Missi
   for (std::size_t p = 0; p < m.phases.size(); ++p) {
     const auto& evs = m.phases[p].events;
     for (std::size_t i = 0; i < evs.size(); ++i) {
-      if (evs[i].kind != flight::EventKind::separate) continue;
+      if (evs[i].kind != mission::EventKind::separate) continue;
       const int e = evs[i].element;
       if (els[e].kind == vehicle::ElementKind::stage)
         for (int below = 0; below < e; ++below)
@@ -110,7 +110,7 @@ void check_impacts(const YamlReader& rd, const YAML::Node& root, const MissionFi
     bool dropped = false;
     for (const auto& ph : m.phases)
       for (const auto& ev : ph.events)
-        dropped = dropped || (ev.kind == flight::EventKind::separate ? m.vehicle.elements[ev.element].name == impacts[k].object
+        dropped = dropped || (ev.kind == mission::EventKind::separate ? m.vehicle.elements[ev.element].name == impacts[k].object
                                                                      : m.vehicle.fairing && m.vehicle.fairing->name == impacts[k].object);
     if (!dropped)
       rd.fail(root["optimize"]["impact_points"][k]["object"], fmt::format("optimize.impact_points[{}].object", k),
@@ -141,7 +141,7 @@ void check_step_budget(const YamlReader& rd, const YAML::Node& root, const Missi
                           "use larger steps or shorter phases (limits: docs/reliability.md)",
                           limits::max_total_steps));
     for (const auto& ev : ph.events)
-      if (ev.kind == flight::EventKind::separate && ev.element == 0) first_attached = false;
+      if (ev.kind == mission::EventKind::separate && ev.element == 0) first_attached = false;
   }
 }
 

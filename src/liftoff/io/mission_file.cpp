@@ -285,10 +285,10 @@ int element_ref(const YamlReader& rd, const vehicle::Vehicle& v, const YAML::Nod
   return e;
 }
 
-flight::Phase parse_phase(const YamlReader& rd, const YAML::Node& n, const std::string& path,
+mission::Phase parse_phase(const YamlReader& rd, const YAML::Node& n, const std::string& path,
                           const vehicle::Vehicle& v) {
   rd.check_keys(n, path, {"phase", "burn", "duration_s", "until", "free_duration_s", "steering", "events", "steps", "throttle"});
-  flight::Phase ph;
+  mission::Phase ph;
   ph.name = rd.string(n, path, "phase");
   if (rd.has(n, "burn")) {
     const YAML::Node b = n["burn"];
@@ -304,14 +304,14 @@ flight::Phase parse_phase(const YamlReader& rd, const YAML::Node& n, const std::
   const int kinds = int(rd.has(n, "duration_s")) + int(rd.has(n, "until")) + int(rd.has(n, "free_duration_s"));
   if (kinds != 1) rd.fail(n, path, "give exactly one of duration_s, until (burnout), or free_duration_s");
   if (rd.has(n, "duration_s")) {
-    ph.duration_kind = flight::DurationKind::fixed;
+    ph.duration_kind = mission::DurationKind::fixed;
     ph.duration_s = rd.positive(n, path, "duration_s");
   } else if (rd.has(n, "free_duration_s")) {
-    ph.duration_kind = flight::DurationKind::free;
+    ph.duration_kind = mission::DurationKind::free;
     ph.duration_s = rd.positive(n, path, "free_duration_s");
   } else {
     const std::string u = rd.string(n, path, "until");
-    ph.duration_kind = flight::DurationKind::burnout;
+    ph.duration_kind = mission::DurationKind::burnout;
     if (u == "burnout") {
       if (ph.burning.empty()) rd.fail(n["until"], path + ".until", "a coast phase cannot end at burnout");
       ph.burnout_element = ph.burning.front();
@@ -342,12 +342,12 @@ flight::Phase parse_phase(const YamlReader& rd, const YAML::Node& n, const std::
       const std::string key = at_index(path + ".events", i);
       if (!evs[i].IsScalar()) rd.fail(evs[i], key, "must be 'separate NAME' or 'jettison FAIRING'");
       const std::string s = evs[i].Scalar();
-      flight::Event ev;
+      mission::Event ev;
       if (s.rfind("separate ", 0) == 0) {
-        ev.kind = flight::EventKind::separate;
+        ev.kind = mission::EventKind::separate;
         ev.element = element_ref(rd, v, evs[i], key, s.substr(9));
       } else if (s.rfind("jettison ", 0) == 0) {
-        ev.kind = flight::EventKind::jettison_fairing;
+        ev.kind = mission::EventKind::jettison_fairing;
         if (!v.fairing) rd.fail(evs[i], key, "the vehicle has no fairing to jettison");
         if (s.substr(9) != v.fairing->name)
           rd.fail(evs[i], key, fmt::format("the fairing is called '{}', not '{}'", v.fairing->name, s.substr(9)));
@@ -370,7 +370,7 @@ void check_sequence(const YamlReader& rd, const YAML::Node& seq, const Mission& 
     for (int e : ph.burning)
       if (gone[e]) rd.fail(seq[p]["burn"], path + ".burn", fmt::format("'{}' was separated earlier", m.vehicle.elements[e].name));
     for (const auto& ev : ph.events) {
-      if (ev.kind == flight::EventKind::separate) {
+      if (ev.kind == mission::EventKind::separate) {
         if (gone[ev.element]) rd.fail(seq[p]["events"], path + ".events", fmt::format("'{}' is separated twice", m.vehicle.elements[ev.element].name));
         gone[ev.element] = true;
       } else {

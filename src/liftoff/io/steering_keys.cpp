@@ -35,8 +35,8 @@ std::string scalar_laws() {
 }
 
 // pitch_yaw: `{pitch_deg: [...], yaw_deg: [...]}` or `{nodes: n}`, optionally `start: free`.
-flight::Steering parse_pitch_yaw(const YamlReader& rd, const YAML::Node& s, const std::string& path) {
-  flight::Steering st;
+mission::Steering parse_pitch_yaw(const YamlReader& rd, const YAML::Node& s, const std::string& path) {
+  mission::Steering st;
   st.law = flight::PitchYawLaw::name;
   rd.check_keys(s, path, {"law", "pitch_deg", "yaw_deg", "nodes", "start"});
   if (rd.has(s, "start")) {  // issue 9: the attitude may jump at the phase start
@@ -79,8 +79,8 @@ flight::Steering parse_pitch_yaw(const YamlReader& rd, const YAML::Node& s, cons
 }
 
 // `{law: name, key: value, ...}`: the keys the law declares, in the order of its values.
-flight::Steering parse_keyed(const YamlReader& rd, const YAML::Node& s, const std::string& path, const flight::AnyLaw& law) {
-  flight::Steering st;
+mission::Steering parse_keyed(const YamlReader& rd, const YAML::Node& s, const std::string& path, const flight::AnyLaw& law) {
+  mission::Steering st;
   st.law = std::string(flight::law_name(law));
   const auto keys = std::visit([](const auto& l) { return l.keys(); }, law);
   std::string allowed = "law";
@@ -108,14 +108,14 @@ std::string steering_forms() {
   return fmt::format("{}, {{pitch_deg, yaw_deg}} / {{nodes}}, or {{law: {}, ...}}", scalar_laws(), keyed_laws());
 }
 
-flight::Steering parse_steering(const YamlReader& rd, const YAML::Node& s, const std::string& path) {
+mission::Steering parse_steering(const YamlReader& rd, const YAML::Node& s, const std::string& path) {
   if (!s) rd.fail(s, path, "missing (required): " + steering_forms());
   if (s.IsScalar()) {
     const std::string k = s.Scalar();
     const flight::AnyLaw* law = flight::find_law(k);
     if (!law || !scalar_form(*law))
       rd.fail(s, path, fmt::format("unknown steering '{}' ({}, or a map with pitch_deg/yaw_deg, nodes or law)", k, scalar_laws()));
-    flight::Steering st;
+    mission::Steering st;
     st.law = k;
     return st;
   }

@@ -11,7 +11,7 @@
 
 namespace liftoff::io {
 
-flight::Steering parse_steering(const YamlReader& rd, const YAML::Node& s, const std::string& path);
+mission::Steering parse_steering(const YamlReader& rd, const YAML::Node& s, const std::string& path);
 
 // The forms `steering` accepts, for error messages.
 std::string steering_forms();

@@ -38,7 +38,7 @@ void parse_throttle_range(const YamlReader& rd, const YAML::Node& el, const std:
   e.throttle = r;
 }
 
-void parse_phase_throttle(const YamlReader& rd, const YAML::Node& n, const std::string& path, flight::Phase& ph) {
+void parse_phase_throttle(const YamlReader& rd, const YAML::Node& n, const std::string& path, mission::Phase& ph) {
   if (!rd.has(n, "throttle")) return;
   const YAML::Node t = n["throttle"];
   const std::string p = path + ".throttle";

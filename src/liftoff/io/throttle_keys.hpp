@@ -15,7 +15,7 @@ namespace liftoff::io {
 void parse_throttle_range(const YamlReader& rd, const YAML::Node& el, const std::string& path, vehicle::Element& e);
 
 // Reads `throttle` of the phase at `path` into ph (nothing when absent).
-void parse_phase_throttle(const YamlReader& rd, const YAML::Node& n, const std::string& path, flight::Phase& ph);
+void parse_phase_throttle(const YamlReader& rd, const YAML::Node& n, const std::string& path, mission::Phase& ph);
 
 // Once the flight is parsed: every phase with throttle nodes burns a throttleable element, and
 // its nodes lie within the range of its throttleable burning elements.

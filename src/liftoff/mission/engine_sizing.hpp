@@ -21,7 +21,7 @@
 #include "liftoff/mission/phase.hpp"
 #include "liftoff/vehicle/vehicle.hpp"
 
-namespace liftoff::vehicle {
+namespace liftoff::mission {
 
 // Per unit of an element, after sizing.
 template <class T>
@@ -33,7 +33,7 @@ struct SizedEngine {
   T engine_mass_delta_kg;  // added to the structural mass m_s: m_E,file (s - m_s / m_s,file) [kg]
 };
 
-inline bool any_engine_sized(const Vehicle& v) {
+inline bool any_engine_sized(const vehicle::Vehicle& v) {
   for (const auto& e : v.elements)
     if (e.engine_sizing) return true;
   return false;
@@ -41,12 +41,12 @@ inline bool any_engine_sized(const Vehicle& v) {
 
 // The file's engine mass per unit, m_E,file = k T_vac,file [kg]: the part of the file's structural
 // mass that is engine (0 without sizing). The loader keeps it below the structural mass.
-inline double file_engine_mass_kg(const Element& el) {
+inline double file_engine_mass_kg(const vehicle::Element& el) {
   return el.engine_sizing ? el.engine_sizing->engine_mass_per_thrust_kg_N * el.engine.vacuum_thrust_N() : 0.0;
 }
 
 // The first phase each element burns in (-1: never).
-inline std::vector<int> ignition_phases(const Vehicle& v, const std::vector<flight::Phase>& phases) {
+inline std::vector<int> ignition_phases(const vehicle::Vehicle& v, const std::vector<Phase>& phases) {
   std::vector<int> ign(v.elements.size(), -1);
   for (std::size_t p = 0; p < phases.size(); ++p)
     for (int e : phases[p].burning)
@@ -55,19 +55,19 @@ inline std::vector<int> ignition_phases(const Vehicle& v, const std::vector<flig
 }
 
 // Which elements (and the fairing, last entry) are still attached at the start of phase p.
-inline std::vector<bool> attached_at(const Vehicle& v, const std::vector<flight::Phase>& phases, int p) {
+inline std::vector<bool> attached_at(const vehicle::Vehicle& v, const std::vector<Phase>& phases, int p) {
   std::vector<bool> on(v.elements.size() + 1, true);
   on.back() = v.fairing.has_value();
   for (int q = 0; q < p; ++q)
     for (const auto& ev : phases[q].events)
-      if (ev.kind == flight::EventKind::jettison_fairing) on.back() = false;
+      if (ev.kind == mission::EventKind::jettison_fairing) on.back() = false;
       else if (ev.element >= 0) on[ev.element] = false;
   return on;
 }
 
 // Why this vehicle's engine sizing is not defined ("" if it is): the ignition mass must not
 // depend on propellant burnt earlier by an element still attached (its flow would be circular).
-inline std::string engine_sizing_problem(const Vehicle& v, const std::vector<flight::Phase>& phases) {
+inline std::string engine_sizing_problem(const vehicle::Vehicle& v, const std::vector<Phase>& phases) {
   const std::vector<int> ign = ignition_phases(v, phases);
   for (std::size_t i = 0; i < v.elements.size(); ++i) {
     if (!v.elements[i].engine_sizing) continue;
@@ -84,7 +84,7 @@ inline std::string engine_sizing_problem(const Vehicle& v, const std::vector<fli
 // The sized engines of every element; masses per unit as in FlightInputs. liftoff_pressure_Pa:
 // ambient pressure on the pad (elements igniting later are sized on their vacuum thrust).
 template <class T>
-std::vector<SizedEngine<T>> size_engines(const Vehicle& v, const std::vector<flight::Phase>& phases,
+std::vector<SizedEngine<T>> size_engines(const vehicle::Vehicle& v, const std::vector<Phase>& phases,
                                          const std::vector<T>& structural_mass_kg, const T& payload_mass_kg,
                                          double liftoff_pressure_Pa, int nd) {
   const std::size_t ne = v.elements.size();
@@ -141,4 +141,4 @@ std::vector<SizedEngine<T>> size_engines(const Vehicle& v, const std::vector<fli
   return out;
 }
 
-}  // namespace liftoff::vehicle
+}  // namespace liftoff::mission

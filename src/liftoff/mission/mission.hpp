@@ -32,7 +32,7 @@ struct Mission {
   atmosphere::AtmosphereSettings atmosphere_settings;
   LaunchSite launch_site;
   vehicle::Vehicle vehicle;
-  std::vector<flight::Phase> phases;
+  std::vector<mission::Phase> phases;
   IntegrationSettings integration;
 };
 

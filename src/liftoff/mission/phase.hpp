@@ -5,7 +5,7 @@
 
 #include "liftoff/mission/throttle.hpp"
 
-namespace liftoff::flight {
+namespace liftoff::mission {
 
 enum class DurationKind {
   fixed,    // duration_s as given
@@ -46,4 +46,4 @@ struct Phase {
   int steps = 0;              // fixed RK4 steps (0: chosen from the maximum step size)
 };
 
-}  // namespace liftoff::flight
+}  // namespace liftoff::mission

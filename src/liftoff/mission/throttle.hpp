@@ -4,7 +4,7 @@
 // of the rated thrust of the phase's throttleable burning elements. No nodes: full thrust.
 #include <vector>
 
-namespace liftoff::flight {
+namespace liftoff::mission {
 
 struct Throttle {
   std::vector<double> nodes;  // [-], the initial guess when optimized
@@ -12,4 +12,4 @@ struct Throttle {
   int intervals() const { return nodes.size() > 1 ? static_cast<int>(nodes.size()) - 1 : 0; }
 };
 
-}  // namespace liftoff::flight
+}  // namespace liftoff::mission

@@ -10,7 +10,7 @@
 namespace liftoff::sequential {
 namespace {
 
-bool burns(const flight::Phase& ph, int e) { return std::find(ph.burning.begin(), ph.burning.end(), e) != ph.burning.end(); }
+bool burns(const mission::Phase& ph, int e) { return std::find(ph.burning.begin(), ph.burning.end(), e) != ph.burning.end(); }
 
 double nominal_propellant(const Mission& m, int e) {
   const auto& el = m.vehicle.elements[e];
@@ -139,7 +139,7 @@ staging::ParallelVehicle parallel_vehicle(const Mission& m) {
     if (first != core_first) {
       // Lit at the separation of another group at the end of the previous phase.
       for (const auto& ev : m.phases[first - 1].events)
-        if (ev.kind == flight::EventKind::separate && ev.element >= n && ev.element < e) b.lit_by = ev.element - n;
+        if (ev.kind == mission::EventKind::separate && ev.element >= n && ev.element < e) b.lit_by = ev.element - n;
       if (b.lit_by < 0)
         throw std::invalid_argument(fmt::format(
             "{}: booster group '{}' is lit in phase '{}', neither at lift-off with the first stage nor at the separation "
@@ -160,7 +160,7 @@ FairingBooking fairing_booking(const Mission& m) {
   int pj = -1;
   for (std::size_t p = 0; p < m.phases.size() && pj < 0; ++p)
     for (const auto& ev : m.phases[p].events)
-      if (ev.kind == flight::EventKind::jettison_fairing) pj = int(p);
+      if (ev.kind == mission::EventKind::jettison_fairing) pj = int(p);
   if (pj < 0) {  // never dropped: carried to the end, i.e. part of the top stage's final mass
     b.stage_index = n - 1;
     b.at_burnout = true;
@@ -182,7 +182,7 @@ FairingBooking fairing_booking(const Mission& m) {
   for (int p = 0; p <= pj; ++p) {
     const auto& ph = m.phases[p];
     if (!burns(ph, stage)) continue;
-    if (ph.duration_kind == flight::DurationKind::burnout) {
+    if (ph.duration_kind == mission::DurationKind::burnout) {
       const int be = ph.burnout_element >= 0 ? ph.burnout_element : ph.burning.front();
       if (be < n) {
         b.at_burnout = true;

@@ -381,7 +381,7 @@ void take_trajectory(Loop& L, const design::OptimizationOutcome& out, Iteration&
   for (std::size_t p = 0; p < flown.phases.size(); ++p) {
     auto& ph = flown.phases[p];
     if (p < out.inputs.steering.size()) ph.steering.values = out.inputs.steering[p];
-    if (ph.duration_kind == flight::DurationKind::free && p < out.inputs.duration_s.size())
+    if (ph.duration_kind == mission::DurationKind::free && p < out.inputs.duration_s.size())
       ph.duration_s = out.inputs.duration_s[p];
   }
   L.res.final_mission = flown;

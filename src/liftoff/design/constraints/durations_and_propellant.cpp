@@ -31,9 +31,9 @@ class DurationsAndPropellant final : public FamilyOf<DurationsAndPropellant> {
     };
     for (std::size_t p = 0; p < m.phases.size(); ++p) {
       const auto& ph = m.phases[p];
-      if (ph.duration_kind == flight::DurationKind::burnout)
+      if (ph.duration_kind == mission::DurationKind::burnout)
         add(phase_duration, int(p), 100.0, 1.0, fmt::format("duration of {} [s]", ph.name));
-      if (ph.duration_kind == flight::DurationKind::free)
+      if (ph.duration_kind == mission::DurationKind::free)
         for (int e : ph.burning)
           add(propellant_remaining, e, 1e3, 0.0, fmt::format("propellant left in {} [kg]", m.vehicle.elements[e].name));
     }
