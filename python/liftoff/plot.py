@@ -7,9 +7,10 @@ A result directory holds trajectory.csv and result.json (liftoff optimize) or su
 (liftoff simulate). Run as ``python3 -m liftoff.plot DIR [--out OUT] [--format png svg]``.
 
 Coastlines come from Natural Earth as packaged by the npm package ``world-atlas``
-(land-50m.json, TopoJSON), installed by ``make`` into third_party_data/; the file is found
-through $LIFTOFF_WORLD_ATLAS (the file or its folder), then third_party_data/ of the source
-tree. Without it the map is drawn without coastlines and a warning says so.
+(land-50m.json), converted once by ``make setup`` to GeoJSON (third_party_data/land-50m.geojson,
+the file the C++ core reads for ``keep_out: {land: true}`` too); the file is found through
+$LIFTOFF_LAND_DATA, then beside the installed package, then in third_party_data/ of the source
+tree (liftoff/_data.py). Without it the map is drawn without coastlines and a warning says so.
 """
 import argparse
 import csv
@@ -143,76 +144,36 @@ def iip_bounds(result):
 # ---------------------------------------------------------------------------------------------
 # Coastlines (world-atlas TopoJSON)
 # ---------------------------------------------------------------------------------------------
-def _source_dir():
-    env = os.environ.get("LIFTOFF_SOURCE_DIR")
-    if env:
-        return env
-    try:
-        from . import _paths  # written by CMake into the build tree
-        return _paths.SOURCE_DIR
-    except ImportError:
-        return os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+def limits(result):
+    """The mission's path limits from result.json's constraints: {trajectory column: (limit in the
+    column's unit, label)} for the dynamic pressure, q-alpha and the axial acceleration."""
+    out = {}
+    for c in result.get("constraints", []) or []:
+        name, up = (c.get("name") or "").lower(), c.get("upper")
+        if up is None:
+            continue
+        if "dynamic pressure" in name and "alpha" not in name:
+            out["dynamic_pressure_Pa"] = (float(up), "q limit")
+        elif "q-alpha" in name or "q alpha" in name or "qalpha" in name:
+            out["q_alpha"] = (float(up), "q-alpha limit")
+        elif "axial acceleration" in name:
+            out["axial_acceleration_m_s2"] = (float(up) * (9.80665 if "[g]" in name else 1.0), "axial limit")
+    return out
 
 
-def find_world_atlas(name="land-50m.json"):
-    """Path of the world-atlas TopoJSON file, or None if it is not installed."""
-    candidates = []
-    env = os.environ.get("LIFTOFF_WORLD_ATLAS")
-    if env:
-        candidates += [env, os.path.join(env, name), os.path.join(env, "node_modules", "world-atlas", name)]
-    candidates.append(os.path.join(_source_dir(), "third_party_data", "node_modules", "world-atlas", name))
-    for c in candidates:
-        if os.path.isfile(c):
-            return c
-    return None
+def find_world_atlas(name=None):
+    """Path of the land polygons (Natural Earth 1:50m as GeoJSON, land-50m.geojson), or None.
+
+    Found as $LIFTOFF_LAND_DATA, else beside the installed package, else in third_party_data/ of
+    the source tree (liftoff/_data.py; docs/install.md "Data files")."""
+    from . import _data
+    return _data.find(name) if name else _data.land_file()
 
 
-def decode_topojson(path, object_name=None):
-    """Decode a TopoJSON file into rings: a list of (N, 2) arrays of (longitude, latitude) [deg].
-
-    Arcs are quantized and delta-encoded: position = cumulative sum of the integer pairs, then
-    scaled by transform.scale and shifted by transform.translate. A polygon ring lists arc
-    indices; a negative index ~i means arc i reversed; consecutive arcs share their end point.
-    """
-    with open(path) as f:
-        topo = json.load(f)
-    tr = topo.get("transform")
-    arcs = []
-    for arc in topo["arcs"]:
-        a = np.asarray(arc, dtype=float).reshape(-1, 2)
-        if tr:
-            a = np.cumsum(a, axis=0) * np.asarray(tr["scale"]) + np.asarray(tr["translate"])
-        arcs.append(a)
-
-    def ring(indices):
-        parts = []
-        for k, i in enumerate(indices):
-            a = arcs[i] if i >= 0 else arcs[~i][::-1]
-            parts.append(a if k == 0 else a[1:])
-        return np.concatenate(parts) if parts else np.zeros((0, 2))
-
-    objects = topo["objects"]
-    names = [object_name] if object_name else list(objects)
-    rings = []
-
-    def walk(g):
-        t = g.get("type")
-        if t == "GeometryCollection":
-            for h in g.get("geometries", []):
-                walk(h)
-        elif t == "Polygon":
-            rings.extend(ring(r) for r in g["arcs"])
-        elif t == "MultiPolygon":
-            for poly in g["arcs"]:
-                rings.extend(ring(r) for r in poly)
-        elif t == "LineString":
-            rings.append(ring(g["arcs"]))
-        elif t == "MultiLineString":
-            rings.extend(ring(r) for r in g["arcs"])
-
-    for n in names:
-        walk(objects[n])
-    return rings
+def read_land(path):
+    """The rings of a GeoJSON land file: a list of (N, 2) arrays of (longitude, latitude) [deg]."""
+    from . import _data
+    return _data.read_land(path)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -317,6 +278,16 @@ def _profiles(traj, result, title):
                                    plt.Line2D([], [], color="tab:orange", label="yaw (right axis; not shown while vertical)")],
                           loc="center right", fontsize=8)
         plotted["yaw_deg"] = yaw
+    # The mission's limits (dashed red), on the panels of the limited quantities.
+    lim = limits(result)
+    for ax, (_ylabel, series) in zip(axes.flat, panels):
+        for col, scale, _label, _colour in series:
+            if col in lim:
+                v, lab = lim[col]
+                ax.axhline(v * scale, color="tab:red", lw=1.3, ls=(0, (5, 3)), zorder=2)
+                ax.annotate("%s %.3g" % (lab, v * scale), (0.01, v * scale), xycoords=("axes fraction", "data"),
+                            textcoords="offset points", xytext=(2, 3), fontsize=8, color="tab:red")
+    plotted["limits"] = lim
     qt = result.get("max_dynamic_pressure_time_s")
     qmax = result.get("max_dynamic_pressure_Pa")
     if qt is not None and qmax is not None:
@@ -403,7 +374,7 @@ def _map(traj, result, title):
     if atlas:
         try:
             from matplotlib.patches import Polygon
-            for r in decode_topojson(atlas):
+            for r in read_land(atlas):
                 if len(r) < 2:
                     continue
                 rx = _unwrap_lon(r[:, 0], ref)
@@ -419,16 +390,34 @@ def _map(traj, result, title):
             warnings.warn("liftoff.plot: cannot read the coastlines in %s (%s); map drawn without them" % (atlas, exc))
             data["coastlines"] = None
     else:
-        warnings.warn("liftoff.plot: coastline data (world-atlas land-50m.json) not found; the map is drawn "
-                      "without coastlines. Install it with make (npm world-atlas into third_party_data/) "
-                      "or set LIFTOFF_WORLD_ATLAS.", stacklevel=3)
-        ax.text(0.01, 0.99, "coastlines not available (world-atlas not installed)", transform=ax.transAxes,
+        warnings.warn("liftoff.plot: coastline data (land-50m.geojson) not found; the map is drawn "
+                      "without coastlines. Make it with make setup (third_party_data/) "
+                      "or set LIFTOFF_LAND_DATA.", stacklevel=3)
+        ax.text(0.01, 0.99, "coastlines not available (land-50m.geojson not found)", transform=ax.transAxes,
                 fontsize=8, color="0.4", va="top")
     ax.set_facecolor("#e6f0f8" if data["coastlines"] else "white")
 
     (gt,) = ax.plot(lon, lat, color="tab:blue", lw=2.0, label="ground track", zorder=4)
-    (it,) = ax.plot(ilon, ilat, color="tab:red", lw=1.4, ls="--", label="IIP trace", zorder=4)
+    (it,) = ax.plot(ilon, ilat, color="tab:orange", lw=1.4, ls="--", label="IIP trace", zorder=4)
     ax.plot([lon[0]], [lat[0]], "k^", ms=8, label="launch site", zorder=6)
+    # Time marks on the ground track (every 50 s, 100 s for long flights) and the insertion point.
+    t = traj["time_s"]
+    step = 50.0 if t[-1] < 800 else 100.0
+    # (interpolated in time: a phase boundary repeats its instant in trajectory.csv)
+    order = np.argsort(t, kind="stable")
+    mt = np.arange(step, t[-1], step)
+    mlat, mlon = np.interp(mt, t[order], lat[order]), np.interp(mt, t[order], lon[order])
+    data["time_marks"] = [(float(a), float(b), float(c)) for a, b, c in zip(mt, mlat, mlon)]
+    if mt.size:
+        ax.plot(mlon, mlat, "o", color="tab:blue", ms=3.5, zorder=5)
+        for v, a, b in zip(mt, mlat, mlon):
+            if x0 <= b <= x1 and y0 <= a <= y1:
+                ax.annotate("T+%.0f" % v, (b, a), textcoords="offset points", xytext=(-4, 3),
+                            ha="right", fontsize=7, color="tab:blue", zorder=8)
+    ax.plot([lon[-1]], [lat[-1]], "*", color="k", ms=13, zorder=8,
+            label="insertion (T+%.0f s, %s, %s)" % (t[-1], _lat_fmt(round(float(lat[-1]), 2)),
+                                                    _lon_fmt(round(float(lon[-1]), 2))))
+    data["insertion"] = (float(t[-1]), float(lat[-1]), float(lon[-1]))
     data["ground_track"] = np.asarray(gt.get_xydata())
     iip_xy = np.asarray(it.get_xydata())
     data["iip_trace"] = iip_xy
@@ -463,7 +452,7 @@ def _map(traj, result, title):
             el = o.get("ellipse")
             if el:
                 ring = np.array(el["outline_lat_lon_deg"])
-                ax.plot(_unwrap_lon(ring[:, 1], ref), ring[:, 0], color=colour, lw=1.4, zorder=7,
+                ax.plot(_unwrap_lon(ring[:, 1], ref), ring[:, 0], color=colour, lw=0.9, zorder=7,
                         label="%s: %d %% impact ellipse (%d samples)" % (o["object"], round(100 * el["probability"]),
                                                                        disp.get("samples", 0)))
             data["dispersion"].append({"object": o["object"], "points": int(la.size), "ellipse": el})
@@ -505,6 +494,69 @@ def _map(traj, result, title):
     return fig, data
 
 
+def _drop_zone_list(result, disp):
+    """[(object, ring)] of the drop zones (not the keep-outs) of a result and its dispersion."""
+    return [(name.replace("drop zone of ", ""), ring) for name, kind, ring in _zones(result, disp) if kind != "keep-out"]
+
+
+def _drop_zones(traj, result, title):
+    """One zoomed panel per drop zone: the zone, the object's impact point, its dispersed impacts
+    and ellipse (when a dispersion is beside the result) and the coastlines."""
+    disp, samples = read_dispersion(result.get("_dir", "")) if result.get("_dir") else (None, {})
+    zones = _drop_zone_list(result, disp)
+    impacts = {p.get("object"): p for p in result.get("impact_points", []) or [] if "latitude_deg" in p}
+    ellipses = {o.get("object"): (o.get("ellipse") or {}) for o in (disp or {}).get("objects", []) or []}
+    atlas = find_world_atlas()
+    land = read_land(atlas) if atlas else []
+    fig, axes = plt.subplots(1, len(zones), figsize=(5.0 * len(zones), 5.2), squeeze=False)
+    data = {"panels": []}
+    for j, (ax, (obj, ring)) in enumerate(zip(axes.flat, zones)):
+        colour = _EVENT_COLOURS[j % len(_EVENT_COLOURS)]
+        ref = float(np.mean([v[1] for v in ring]))
+        zx = _unwrap_lon([v[1] for v in ring] + [ring[0][1]], ref)
+        zy = [v[0] for v in ring] + [ring[0][0]]
+        ax.fill(zx, zy, facecolor="#2ca02c22", edgecolor="darkgreen", lw=1.4, label="drop zone", zorder=2)
+        xs, ys = [np.asarray(zx, float)], [np.asarray(zy, float)]
+        if obj in samples:
+            la, lo = samples[obj]
+            ax.plot(_unwrap_lon(lo, ref), la, ".", ms=2.5, color=colour, alpha=0.45, zorder=3,
+                    label="%d dispersed impacts" % la.size)
+        ell = ellipses.get(obj, {}).get("outline_lat_lon_deg") or []
+        if ell:
+            ex = _unwrap_lon([v[1] for v in ell], ref)
+            ey = [v[0] for v in ell]
+            ax.plot(ex, ey, color="k", lw=0.9, zorder=4,
+                    label="%g %% ellipse" % round(100 * (ellipses[obj].get("probability") or 0)))
+            xs.append(np.asarray(ex, float))
+            ys.append(np.asarray(ey, float))
+        if obj in impacts:
+            p = impacts[obj]
+            px = float(_unwrap_lon(p["longitude_deg"], ref))
+            ax.plot([px], [p["latitude_deg"]], "X", color=colour, mec="k", ms=10, zorder=5, label="impact of %s" % obj)
+            xs.append(np.array([px]))
+            ys.append(np.array([p["latitude_deg"]]))
+        x, y = np.concatenate(xs), np.concatenate(ys)
+        pad = max(0.15, 0.12 * max(np.ptp(x), np.ptp(y)))
+        x0, x1, y0, y1 = x.min() - pad, x.max() + pad, y.min() - pad, y.max() + pad
+        for r in land:
+            rx = _unwrap_lon(r[:, 0], ref)
+            if rx.max() >= x0 and rx.min() <= x1 and r[:, 1].max() >= y0 and r[:, 1].min() <= y1:
+                ax.plot(rx, r[:, 1], color="#7a6f5a", lw=0.6, zorder=1)
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+        ax.set_aspect(1.0 / max(0.2, math.cos(math.radians(0.5 * (y0 + y1)))))
+        ax.xaxis.set_major_formatter(FuncFormatter(_lon_fmt))
+        ax.yaxis.set_major_formatter(FuncFormatter(_lat_fmt))
+        ax.grid(True, alpha=0.3)
+        ax.xaxis.set_major_locator(MaxNLocator(nbins=4))
+        ax.set_title("drop zone of %s" % obj, fontsize=10)
+        ax.legend(fontsize=7, loc="best")
+        data["panels"].append({"object": obj, "extent": (x0, x1, y0, y1), "samples": int(samples[obj][0].size)
+                               if obj in samples else 0})
+    fig.suptitle(title, fontsize=11)
+    return fig, data
+
+
 def plot_result(result_dir, out_dir=None, formats=("png",), progress=None, jobs=1):
     """Draw the pictures of a result directory (trajectory.csv + result.json or summary.json).
 
@@ -515,7 +567,9 @@ def plot_result(result_dir, out_dir=None, formats=("png",), progress=None, jobs=
                             phase boundaries and events;
       altitude_downrange.*  altitude against the great-circle downrange from the launch site;
       map.*                 ground track, IIP trace, impact points of the separated objects, IIP
-                            bounds of the mission, coastlines (world-atlas), zoomed to the flight.
+                            bounds of the mission, coastlines (world-atlas), zoomed to the flight;
+      drop_zones.*          (with drop zones) one zoomed panel per zone: the zone, the object's
+                            impact point, its dispersed impacts and ellipse, coastlines.
     Returns a PlotFiles: the list of written paths, with ``.data`` = {'profiles': {column: array},
     'altitude_downrange': {...}, 'map': {'iip_latitude_deg', 'iip_longitude_deg', 'impact_points',
     'iip_bounds', 'ground_track', 'coastlines', 'extent'}} holding the data actually plotted.
@@ -535,6 +589,8 @@ def plot_result(result_dir, out_dir=None, formats=("png",), progress=None, jobs=
     title = result.get("mission") or os.path.basename(os.path.normpath(result_dir))
     files = PlotFiles()
     figures = (("profiles", _profiles), ("altitude_downrange", _altitude_downrange), ("map", _map))
+    if _drop_zone_list(result, read_dispersion(result_dir)[0]):  # a zoomed panel per drop zone
+        figures += (("drop_zones", _drop_zones),)
     # jobs=2: the map and the altitude plot are drawn in a forked child while this process draws
     # the profiles (about half of the work); the child's data is then not in files.data.
     child = os.fork() if jobs > 1 and hasattr(os, "fork") else None
@@ -652,6 +708,63 @@ class _Progress:
             print("liftoff plot: wrote %s (T+%.1f s)" % (self._shown(path), dt), file=sys.stderr, flush=True)
 
 
+def plot_dispersion(disp_dir, out_dir=None, formats=("png",)):
+    """The impacts of a ``liftoff dispersion`` folder on their own (no trajectory): one map per
+    object with its zone, its ellipse, the samples and the nominal point, with coastlines."""
+    disp, samples = read_dispersion(disp_dir)
+    out_dir = out_dir or disp_dir
+    files = PlotFiles()
+    if not disp:
+        return files
+    atlas = find_world_atlas()
+    rings = read_land(atlas) if atlas else []
+    objects = [o for o in disp.get("objects", []) or [] if o.get("object") in samples]
+    if not objects:
+        return files
+    fig, axes = plt.subplots(1, len(objects), figsize=(5.2 * len(objects), 5.4), squeeze=False)
+    colours = ["tab:green", "tab:purple", "tab:brown", "tab:cyan", "tab:olive"]
+    for k, (ax, o) in enumerate(zip(axes.flat, objects)):
+        la, lo = samples[o["object"]]
+        ref = float(np.mean(lo))
+        lo = _unwrap_lon(lo, ref)
+        c = colours[k % len(colours)]
+        xs, ys = [lo], [la]
+        for ring in o.get("zone_lat_lon_deg", []) or []:
+            zx = _unwrap_lon([v[1] for v in ring] + [ring[0][1]], ref)
+            zy = [v[0] for v in ring] + [ring[0][0]]
+            ax.fill(zx, zy, facecolor="#2ca02c22", edgecolor="#2ca02c", lw=1.2, label="drop zone", zorder=2)
+            xs.append(zx)
+            ys.append(zy)
+        ax.plot(lo, la, ".", ms=2.5, color=c, alpha=0.5, label="%d impacts" % len(la), zorder=3)
+        ell = (o.get("ellipse") or {}).get("outline_lat_lon_deg") or []
+        if ell:
+            ax.plot(_unwrap_lon([v[1] for v in ell], ref), [v[0] for v in ell], color="k", lw=0.9,
+                    label="%g%% ellipse" % (100 * (o["ellipse"].get("probability") or 0)), zorder=4)
+        nom = o.get("nominal") or {}
+        if "latitude_deg" in nom:
+            ax.plot(_unwrap_lon([nom["longitude_deg"]], ref), [nom["latitude_deg"]], "x", color="tab:red", ms=9,
+                    mew=2, label="nominal impact", zorder=5)
+        x = np.concatenate([np.asarray(v, float) for v in xs])
+        y = np.concatenate([np.asarray(v, float) for v in ys])
+        pad = max(0.2, 0.1 * max(np.ptp(x), np.ptp(y)))
+        x0, x1, y0, y1 = x.min() - pad, x.max() + pad, y.min() - pad, y.max() + pad
+        for r in rings:
+            rx = _unwrap_lon(r[:, 0], ref)
+            if rx.max() >= x0 and rx.min() <= x1 and r[:, 1].max() >= y0 and r[:, 1].min() <= y1:
+                ax.plot(rx, r[:, 1], color="#7a6f5a", lw=0.6, zorder=1)
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+        ax.set_aspect(1.0 / max(0.2, math.cos(math.radians((y0 + y1) / 2))))
+        ax.xaxis.set_major_formatter(FuncFormatter(_lon_fmt))
+        ax.yaxis.set_major_formatter(FuncFormatter(_lat_fmt))
+        ax.set_title("%s: P(outside zone) %s" % (o["object"], o.get("probability_outside_zone", "–")), fontsize=10)
+        ax.legend(fontsize=7, loc="best")
+        ax.grid(True, alpha=0.3)
+    fig.suptitle("Dispersion: %s samples, %s" % (disp.get("samples"), disp.get("mission", "")), fontsize=11)
+    _save(fig, out_dir, "dispersion", formats, files)
+    return files
+
+
 def main(argv=None):
     """Command line: python3 -m liftoff.plot DIR [--out OUT] [--format png svg pdf]."""
     ap = argparse.ArgumentParser(prog="liftoff plot", description="Draw the pictures of a liftoff result directory.")
@@ -671,6 +784,14 @@ def main(argv=None):
 
     progress = _Progress(shown=shown)
     try:
+        if a.out:
+            os.makedirs(a.out, exist_ok=True)
+        if os.path.exists(os.path.join(a.dir, "sweep.json")):  # a liftoff sweep folder
+            from .sweep_plot import plot_sweep
+            written += plot_sweep(a.dir, tuple(a.format), out_dir=a.out)
+        elif (not os.path.exists(os.path.join(a.dir, "trajectory.csv"))
+              and os.path.exists(os.path.join(a.dir, "dispersion.json"))):  # a liftoff dispersion folder
+            written += plot_dispersion(a.dir, a.out, tuple(a.format))
         if os.path.exists(os.path.join(a.dir, "trajectory.csv")):
             written += plot_result(a.dir, a.out, tuple(a.format), progress, jobs=2)
         subs = [m for m in ("sequential", "simultaneous") if os.path.exists(os.path.join(a.dir, m, "trajectory.csv"))]
@@ -683,7 +804,7 @@ def main(argv=None):
         print("error: %s" % exc, file=sys.stderr)
         return 2
     if not written:
-        print("error: %s: no trajectory.csv (nor a compare result) to plot" % a.dir, file=sys.stderr)
+        print("error: %s: no trajectory.csv (nor a compare, sweep or dispersion result) to plot" % a.dir, file=sys.stderr)
         return 2
     for p in written:
         print(shown(p))

@@ -22,7 +22,7 @@ import dataclasses as _dc
 import json as _json
 import os as _os
 
-__all__ = ["SweepPoint", "sweep"]
+__all__ = ["SweepPoint", "SweepResult", "sweep"]
 
 
 @_dc.dataclass
@@ -45,6 +45,33 @@ class SweepPoint:
     result: dict               # the whole result.json
     x: list                    # the optimum (scaled variables), a warm start for neighbours
 
+    def __repr__(self):
+        return "SweepPoint(index=%d, values=%r, status=%r, objective_kg=%s, iterations=%d, start=%r)" % (
+            self.index, self.values, self.status, self.objective_kg, self.iterations, self.start)
+
+
+class SweepResult(list):
+    """The points of a sweep (a list of SweepPoint, in grid order) with a table view."""
+
+    def to_dataframe(self):
+        """One row per point: the grid values, status, masses, iterations, start, wall time."""
+        from ._display import dataframe
+        keys = list(self[0].values) if self else []
+        cols = {k: [p.values[k] for p in self] for k in keys}
+        for f in ("status", "objective_kg", "liftoff_mass_kg", "payload_mass_kg", "iterations", "total_iterations",
+                  "start", "warm_from", "wall_time_s", "diagnosis"):
+            cols[f] = [getattr(p, f) for p in self]
+        return dataframe(cols)
+
+    def __repr__(self):
+        from ._display import clip
+        ok = sum(p.status in ("optimal", "acceptable") for p in self)
+        return clip("SweepResult(%d points, %d converged: %s)" % (len(self), ok, ", ".join(
+            "%s %s" % (p.values, p.status) for p in self)))
+
+    def _repr_html_(self):
+        return "<b>liftoff sweep</b>: %d points" % len(self) + self.to_dataframe().to_html(index=False)
+
 
 def _mission_text(mission):
     """(YAML text, file name) of a mission given as a path, a dict, YAML text or a Mission."""
@@ -64,7 +91,9 @@ def _mission_text(mission):
 
 def _solve_task(text, file_name, keys, values, warm, solver, max_iterations):
     """One point (runs on a worker: plain arguments in, a plain dict out)."""
-    from liftoff import _trade
+    from liftoff import _data, _trade
+    if _data.land_file():  # the worker's copy of the core looks for the land polygons itself
+        _trade._set_default_land_data(_data.land_file())
     return _trade.solve_point(text, file_name, keys, values, warm, solver, max_iterations)
 
 
@@ -91,10 +120,39 @@ class _Inline:
         return f
 
 
-def sweep(mission, grid, executor=None, solver=None, max_iterations=0):
+class _Progress:
+    """progress=True: a tqdm bar (Debian's python3-tqdm; tqdm.auto draws a widget in a notebook),
+    else one line per point on stderr."""
+
+    def __init__(self, total):
+        self.bar = None
+        try:
+            from tqdm.auto import tqdm
+            self.bar = tqdm(total=total, desc="liftoff sweep", unit="point")
+        except ImportError:
+            self.total, self.done = total, 0
+
+    def point(self, values, status):
+        if self.bar is not None:
+            self.bar.set_postfix_str("%s %s" % (values, status), refresh=False)
+            self.bar.update(1)
+        else:
+            import sys
+            self.done += 1
+            print("liftoff sweep: %d/%d %s %s" % (self.done, self.total, values, status), file=sys.stderr, flush=True)
+
+    def close(self):
+        if self.bar is not None:
+            self.bar.close()
+
+
+def sweep(mission, grid, executor=None, solver=None, max_iterations=0, progress=False):
     """Solve `mission` at every point of `grid` (dict KEY -> list of values); one SweepPoint per
-    point, in grid order. Bad keys or values raise InputError before anything is solved."""
-    from liftoff import _trade
+    point, in grid order (a SweepResult: a list with to_dataframe()). Bad keys or values raise
+    InputError before anything is solved. progress=True shows a progress bar (tqdm) as points finish."""
+    from liftoff import _data, _trade
+    if _data.land_file():
+        _trade._set_default_land_data(_data.land_file())
     text, file_name = _mission_text(mission)
     keys = list(grid.keys())
     lists = [[float(v) for v in grid[k]] for k in keys]
@@ -125,14 +183,21 @@ def sweep(mission, grid, executor=None, solver=None, max_iterations=0):
         return executor.submit(_solve_task, text, file_name, keys, values_of(i), warm, solver or "", int(max_iterations))
 
     executor = executor or _Inline()
-    pending = {submit(i): i for i in range(n) if parent[i] < 0}
-    while pending:
-        done, _ = _cf.wait(list(pending), return_when=_cf.FIRST_COMPLETED)
-        for f in sorted(done, key=lambda f: pending[f]):
-            i = pending.pop(f)
-            raw[i] = f.result()
-            for c in children[i]:
-                pending[submit(c)] = c
+    bar = _Progress(n) if progress else None
+    try:
+        pending = {submit(i): i for i in range(n) if parent[i] < 0}
+        while pending:
+            done, _ = _cf.wait(list(pending), return_when=_cf.FIRST_COMPLETED)
+            for f in sorted(done, key=lambda f: pending[f]):
+                i = pending.pop(f)
+                raw[i] = f.result()
+                if bar is not None:
+                    bar.point(dict(zip(keys, values_of(i))), raw[i]["status"])
+                for c in children[i]:
+                    pending[submit(c)] = c
+    finally:
+        if bar is not None:
+            bar.close()
 
     points = []
     for i, r in enumerate(raw):
@@ -144,4 +209,4 @@ def sweep(mission, grid, executor=None, solver=None, max_iterations=0):
             objective_kg=_objective_kg(result), iterations=r["iterations"], total_iterations=r["total_iterations"],
             wall_time_s=r["wall_time_s"], diagnosis=r["diagnosis"], sensitivities=result.get("sensitivities", []),
             result=result, x=list(r["x"])))
-    return points
+    return SweepResult(points)

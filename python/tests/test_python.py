@@ -123,8 +123,9 @@ def test_plot_result_files_and_data(reference_dir, tmp_path):
 
 
 def test_plot_map_without_coastlines_warns(reference_dir, tmp_path, monkeypatch):
-    monkeypatch.setenv("LIFTOFF_WORLD_ATLAS", str(tmp_path / "nowhere"))
-    monkeypatch.setenv("LIFTOFF_SOURCE_DIR", str(tmp_path / "nowhere"))
+    import liftoff._data
+    monkeypatch.delenv("LIFTOFF_LAND_DATA", raising=False)
+    monkeypatch.setattr(liftoff._data, "candidates", lambda name: [str(tmp_path / "nowhere" / name)])
     with pytest.warns(UserWarning, match="coastline"):
         files = liftoff.plot.plot_result(reference_dir, str(tmp_path / "p"), formats=("png",))
     assert files.data["map"]["coastlines"] is None
@@ -138,15 +139,16 @@ def test_iip_bounds_from_constraints():
         {"object": "stage1", "axis": "longitude", "lower": None, "upper": 128.3}]
 
 
-def test_topojson_decoding(tmp_path):
-    topo = {"type": "Topology", "transform": {"scale": [0.5, 0.25], "translate": [100.0, 10.0]},
-            "arcs": [[[0, 0], [2, 0], [0, 4]], [[2, 4], [-2, 0], [0, -4]]],
-            "objects": {"land": {"type": "GeometryCollection",
-                                 "geometries": [{"type": "Polygon", "arcs": [[0, 1]]}]}}}
-    p = tmp_path / "t.json"
-    p.write_text(json.dumps(topo))
-    (ring,) = liftoff.plot.decode_topojson(str(p))
+def test_land_geojson_reading(tmp_path):
+    geo = {"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {}, "geometry": {
+        "type": "MultiPolygon", "coordinates": [[[[100, 10], [101, 10], [101, 11], [100, 11], [100, 10]]]]}}]}
+    p = tmp_path / "t.geojson"
+    p.write_text(json.dumps(geo))
+    (ring,) = liftoff.plot.read_land(str(p))
     np.testing.assert_allclose(ring, [[100, 10], [101, 10], [101, 11], [100, 11], [100, 10]])
+    p.write_text(json.dumps({"type": "Topology", "arcs": [], "objects": {}}))
+    with pytest.raises(ValueError, match="TopoJSON"):
+        liftoff.plot.read_land(str(p))
 
 
 def test_plot_compare_missing_files(tmp_path, reference_dir):
@@ -210,3 +212,45 @@ def test_cli_plot_and_kml(reference_dir, tmp_path):
     ET.parse(os.path.join(out, "f.kml"))
     r = subprocess.run([cli, "plot", str(tmp_path / "missing")], capture_output=True, text=True)
     assert r.returncode == 2 and "missing" in r.stderr
+
+
+def test_plot_limit_lines_time_marks_and_insertion(reference_dir, tmp_path):
+    import shutil
+    d = tmp_path / "r"
+    shutil.copytree(reference_dir, d)
+    summary = d / "summary.json"
+    res = json.loads(summary.read_text())
+    res["constraints"] = [{"name": "max dynamic pressure [Pa]", "lower": None, "upper": 40000.0},
+                          {"name": "max axial acceleration [g]", "lower": None, "upper": 5.0}]
+    summary.write_text(json.dumps(res))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        files = liftoff.plot.plot_result(str(d), str(tmp_path / "p"), formats=("png",))
+    lim = files.data["profiles"]["limits"]
+    assert lim["dynamic_pressure_Pa"][0] == 40000.0
+    assert lim["axial_acceleration_m_s2"][0] == pytest.approx(5 * 9.80665)
+    m = files.data["map"]
+    traj = liftoff.plot.read_trajectory(str(d / "trajectory.csv"))
+    assert m["insertion"][0] == pytest.approx(traj["time_s"][-1])
+    assert [round(v[0]) for v in m["time_marks"][:2]] == [50, 100]
+
+
+
+def test_plot_drop_zone_panels(reference_dir, tmp_path):
+    import shutil
+    d = tmp_path / "r"
+    shutil.copytree(reference_dir, d)
+    summary = d / "summary.json"
+    res = json.loads(summary.read_text())
+    ip = res["impact_points"][0]
+    la, lo = ip["latitude_deg"], ip["longitude_deg"]
+    ring = [[la - 1, lo - 1], [la - 1, lo + 1], [la + 1, lo + 1], [la + 1, lo - 1]]
+    res["zones"] = [{"name": "drop zone of %s" % ip["object"], "kind": "drop zone", "outline_lat_lon_deg": [ring]}]
+    summary.write_text(json.dumps(res))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        files = liftoff.plot.plot_result(str(d), str(tmp_path / "p"), formats=("png",))
+    assert str(tmp_path / "p" / "drop_zones.png") in files
+    (panel,) = files.data["drop_zones"]["panels"]
+    x0, x1, y0, y1 = panel["extent"]
+    assert panel["object"] == ip["object"] and y0 < la - 1 and y1 > la + 1
