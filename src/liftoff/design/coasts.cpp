@@ -9,7 +9,7 @@ std::vector<int> restart_coasts(const Mission& m) {
   const auto& ph = m.phases;
   for (std::size_t p = 1; p + 1 < ph.size(); ++p) {
     if (!ph[p].burning.empty() || ph[p - 1].burning.empty()) continue;
-    auto next = std::find_if(ph.begin() + p + 1, ph.end(), [](const flight::Phase& q) { return !q.burning.empty(); });
+    auto next = std::find_if(ph.begin() + p + 1, ph.end(), [](const mission::Phase& q) { return !q.burning.empty(); });
     if (next == ph.end()) continue;
     const auto& before = ph[p - 1].burning;
     if (std::any_of(next->burning.begin(), next->burning.end(),

@@ -60,7 +60,7 @@ Timeline nominal_timeline(const Mission& m) {
       const auto& el = m.vehicle.elements[e];
       return (el.propellant_mass_kg(el.structural_mass_kg) - consumed[e]) / flow(e);
     };
-    if (ph.duration_kind == flight::DurationKind::burnout) d = left_s(ph.burnout_element);
+    if (ph.duration_kind == mission::DurationKind::burnout) d = left_s(ph.burnout_element);
     if (!ph.burning.empty()) tl.burn_left_s[p] = left_s(ph.burning.front());
     for (int e : ph.burning) consumed[e] += flow(e) * d;
     tl.start[p] = t;
@@ -301,7 +301,7 @@ double heading(const flight::StateRecord<double>& s) {
 bool fit_upper_with_coast(PosedMission& m, const Plan& pl, Timeline& tl, double yaw, FirstGuess& g,
                           const flight::SimulationOptions& quick) {
   const int burn = pl.coast - 1;
-  const bool free = m.phases[burn].duration_kind == flight::DurationKind::free;
+  const bool free = m.phases[burn].duration_kind == mission::DurationKind::free;
   Mission head = m;
   head.phases.resize(pl.coast);
   auto set_duration = [&](double d) {
