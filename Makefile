@@ -64,14 +64,34 @@ bench: build
 # repeated full solves. Kept: one solve per solver and transcription (Continuation.*: IPOPT
 # single shooting on Case I, Solvers.SlsqpSolvesCase1, MultipleShootingTest.ConvergesFromAGuess*,
 # RangeSafetySolve.DropZone*), the loader, bad-input and writer tests. Figures: docs/reliability.md.
+# SANITIZE_COVERAGE=1: the same tree also instrumented for line coverage (--coverage, atomic counters
+# for the multi-threaded tests), and after the shards the coverage of src/liftoff per module (gcovr,
+# .ci/coverage_by_module.py) is printed and written to build-asan/coverage.txt. Not in CI: coverage
+# objects are cache misses in every new clone (their .gcda paths are absolute), so CI would compile
+# this tree in full each time (docs/reliability.md, "Coverage").
 SANITIZE_FLAGS ?= -O1 -g1 -DNDEBUG
+SANITIZE_COVERAGE ?= 0
 SANITIZE_FILTER ?= -Cases*:*PhrasingLauncher.*:Phrasing.Case1*:Paper*:Sequential.Case1*:MultipleShootingTest.CasesOneToThree*:MultipleShootingTest.TwentyNodes*:RangeSafetySolve.Antimeridian*:TradeSweep.SameResults*:*LauncherSolve.*:SphereEarth.*:EngineeringChecks.PaperCase*
+ifeq ($(SANITIZE_COVERAGE),1)
+# Without the compiler cache: it would miss anyway, and its relative paths leave gcovr without the sources.
+SANITIZE_CMAKE := -DCMAKE_CXX_FLAGS_SANITIZE="$(SANITIZE_FLAGS) --coverage -fprofile-update=atomic" \
+  -DCMAKE_EXE_LINKER_FLAGS=--coverage \
+  -DCMAKE_CXX_COMPILER_LAUNCHER=
+else
+SANITIZE_CMAKE := -DCMAKE_CXX_FLAGS_SANITIZE="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS= $(LAUNCHER)
+endif
 sanitize: setup
-	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS_SANITIZE="$(SANITIZE_FLAGS)" \
-	  -DLIFTOFF_SANITIZE=ON -DPython3_EXECUTABLE=/usr/bin/python3 $(LAUNCHER) > /dev/null
+	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Sanitize $(SANITIZE_CMAKE) \
+	  -DLIFTOFF_SANITIZE=ON -DPython3_EXECUTABLE=/usr/bin/python3 > /dev/null
 	cmake --build build-asan -j$(JOBS) --target liftoff_unit_tests
+	find build-asan -name '*.gcda' -delete
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  bash .ci/gtest_shards.sh ./build-asan/tests/liftoff_unit_tests $(JOBS) '$(SANITIZE_FILTER)'
+ifeq ($(SANITIZE_COVERAGE),1)
+	gcovr -r . --object-directory build-asan --filter 'src/liftoff/' -j $(JOBS) --gcov-ignore-parse-errors --json-summary build-asan/coverage.json \
+	  --txt build-asan/coverage-files.txt
+	/usr/bin/python3 .ci/coverage_by_module.py build-asan/coverage.json | tee build-asan/coverage.txt
+endif
 
 # Fuzz the mission-file loader with libFuzzer (clang), FUZZ_SECONDS long.
 FUZZ_SECONDS ?= 60
