@@ -12,6 +12,7 @@
 #include "liftoff/io/warm_start.hpp"
 #include "liftoff/io/engineering_checks_json.hpp"
 #include "liftoff/io/flight_report.hpp"
+#include "liftoff/io/iteration_history.hpp"
 #include "liftoff/io/mission_file.hpp"
 #include "liftoff/io/outcome_json.hpp"
 #include "liftoff/io/output_dir.hpp"
@@ -30,7 +31,7 @@ void add_optimize(CLI::App& app, Action& action) {
   auto o = std::make_shared<Opts>();
   auto* cmd = app.add_subcommand("optimize", "simultaneous stage and trajectory optimisation (problem P_I)");
   cmd->add_option("mission", o->mission, "mission file (YAML) with an optimize section")->required();
-  cmd->add_option("--out", o->out, "output directory (result.json, trajectory.csv)")->required();
+  cmd->add_option("--out", o->out, "output directory (result.json, trajectory.csv, iterations.csv)")->required();
   cmd->add_option("--solver", o->solver, "ipopt or slsqp (default: the mission's, else ipopt)")
       ->check(CLI::IsMember(design::names<design::Solver>()));
   cmd->add_option("--max-iterations", o->max_iterations, "override the iteration limit (1..10000)")
@@ -84,7 +85,8 @@ void add_optimize(CLI::App& app, Action& action) {
       result["engineering_checks"] = io::engineering_checks_json(outputs::engineering_checks(outcome.reflown.ok() ? outcome.reflown : outcome.flight, m, m.problem.declared_limits()));
       result["sensitivities"] = trade::sensitivities_json(problem, outcome);  // hook: trade/sensitivity.hpp
       io::ensure_finite(result);
-      out.publish({{"trajectory.csv", io::trajectory_csv(outcome.flight, m)}, {"result.json", result.dump(2) + "\n"}});
+      out.publish({{"trajectory.csv", io::trajectory_csv(outcome.flight, m)}, {"result.json", result.dump(2) + "\n"},
+                   {"iterations.csv", io::iterations_csv(outcome.solve)}});
       print_optimization(result);
       fmt::print("{}", trade::sensitivities_table(result["sensitivities"], result["objective"]));
       if (!outcome.status_reason.empty()) fmt::print("  {}: {}\n", outcome.status, outcome.status_reason);

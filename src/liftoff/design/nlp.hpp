@@ -42,6 +42,21 @@ struct SolverOptions {
   int stagnation_iterations = 40;  // IPOPT stops after this many iterations without progress (0: never)
 };
 
+// One iteration of the solver, as IPOPT reports it to its intermediate callback (the iteration
+// history file, iterations.csv: docs/result-json.md). Objective and violations are the NLP's (the
+// scaled problem liftoff poses), not kg.
+struct IterationRecord {
+  int iteration = 0;
+  double objective = 0.0;
+  double primal_infeasibility = 0.0;  // max constraint violation (IPOPT's inf_pr)
+  double dual_infeasibility = 0.0;    // IPOPT's inf_du
+  double barrier_parameter = 0.0;     // mu
+  double step_norm = 0.0;             // ||d||, the primal step (0 at iteration 0)
+  double primal_step_size = 0.0;      // alpha_pr
+  int line_search_trials = 0;
+  bool restoration = false;           // in IPOPT's feasibility restoration phase
+};
+
 struct SolveResult {
   SolveStatus status = SolveStatus::failed;
   Eigen::VectorXd x;
@@ -55,6 +70,7 @@ struct SolveResult {
   // L = f + lambda^T g + z_U^T x - z_L^T x in scaled units; SLSQP: empty).
   Eigen::VectorXd constraint_multipliers;
   Eigen::VectorXd lower_bound_multipliers, upper_bound_multipliers;
+  std::vector<IterationRecord> history;  // IPOPT: one per iteration from 0; SLSQP: empty
 };
 
 // The largest violation of the bounds g_lo <= g <= g_hi.

@@ -117,10 +117,11 @@ class Adapter : public Ipopt::TNLP {
       });
     });
   }
-  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index iter, Number obj, Number inf_pr, Number inf_du, Number,
-                             Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index iter, Number obj, Number inf_pr, Number inf_du, Number mu,
+                             Number d_norm, Number, Number, Number alpha_pr, Index ls_trials, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iter;
+    history_.push_back({iter, obj, inf_pr, inf_du, mu, d_norm, alpha_pr, ls_trials, mode == Ipopt::RestorationPhaseMode});
     if (o_.verbose) fmt::print(stderr, "  ipopt {:4d}  objective {:.8f}  violation {:.3e}  dual {:.3e}\n", iter, obj, inf_pr, inf_du);
     stagnated_ = !stagnation_.update(iter, obj, inf_pr, inf_du, mode == Ipopt::RestorationPhaseMode);
     interrupted_ = interrupt_requested();  // SIGINT or SIGTERM (design/interrupt.hpp): stop at this iterate
@@ -140,6 +141,7 @@ class Adapter : public Ipopt::TNLP {
   NlpProblem& p_;
   SolverOptions o_;
   int iterations_ = 0;
+  std::vector<IterationRecord> history_;
   std::string non_finite_;  // the first value or derivative that was not finite (finite_or_noted)
   StagnationMonitor stagnation_;
   bool stagnated_ = false;
@@ -212,6 +214,7 @@ SolveStatus status_of(Ipopt::ApplicationReturnStatus st) {
 // The point, objective and violation of a solve (the starting point when IPOPT returned none).
 void finish(SolveResult& r, NlpProblem& problem, const Adapter& nlp) {
   r.iterations = nlp.iterations_;
+  r.history = nlp.history_;
   r.x = nlp.x_.size() ? nlp.x_ : problem.initial_point();
   r.constraint_multipliers = nlp.lambda_;
   r.lower_bound_multipliers = nlp.z_L_;
