@@ -46,9 +46,8 @@ std::optional<PlaneChangeBudget> plane_change_budget(const PosedMission& m) {
   if (!reach) return std::nullopt;
   // reach counts the full rotation speed (an eastward launch); along the best azimuth it is
   // v_site sin(A), sin A = cos i / cos(phi) clipped to [-1, 1] (-1: the westward launch of a retrograde target).
-  const double v_site = m.earth.rotation_rad_s * m.earth.equatorial_radius_m * std::cos(m.launch_site.latitude_rad);
   const double sin_a = std::clamp(std::cos(*o.inclination_rad) / std::cos(phi), -1.0, 1.0);
-  b.insertion_m_s = reach->needed_lossless_m_s + v_site * (1.0 - sin_a);
+  b.insertion_m_s = reach->needed_lossless_m_s + reach->site_rotation_m_s * (1.0 - sin_a);
   const auto [rp, ra] = apsides(m);
   b.plane_change_m_s = cheapest_plane_change(rp, ra, b.plane_change_rad, m.earth.gm_m3_s2);
   b.max_ideal_m_s = reach->max_ideal_m_s;

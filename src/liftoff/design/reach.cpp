@@ -25,6 +25,7 @@ std::optional<DeltaVReach> delta_v_reach(const PosedMission& m) {
     reach.max_ideal_m_s += e.engine.exhaust_velocity_m_s * std::log(1.0 / e.structural_fraction);
   }
   const double v_site = m.earth.rotation_rad_s * m.earth.equatorial_radius_m * std::cos(m.launch_site.latitude_rad);
+  reach.site_rotation_m_s = v_site;
   reach.needed_lossless_m_s = v - v_site;
   return reach;
 }

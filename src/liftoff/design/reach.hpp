@@ -15,6 +15,7 @@ namespace liftoff::design {
 struct DeltaVReach {
   double max_ideal_m_s = 0.0;     // sum of v_ex ln(1/eps) over the serial stages
   double needed_lossless_m_s = 0.0;  // insertion speed - site rotation speed (a lower bound)
+  double site_rotation_m_s = 0.0;    // the pad's speed from the Earth's rotation (eastward)
 };
 
 // A loss floor well below every ascent we fly: paper Case I loses 1,950 m/s (docs/reference-facts.md),
